@@ -1,0 +1,72 @@
+cmake_minimum_required(VERSION 3.22)
+project(linsd VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Real-time lidar-inertial pose daemon (LINS, robocentric iterated ESKF)")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(LINS_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(LINS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(LINS_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(LINS_WERROR "Treat warnings as errors on project code" ON)
+set(LINS_SANITIZE "" CACHE STRING "Sanitizers: '', 'address' (ASan+UBSan) or 'thread' (TSan)")
+set(LINS_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder (real captures)")
+
+include(GNUInstallDirs)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PCAP REQUIRED IMPORTED_TARGET libpcap)
+find_package(spdlog REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
+
+# Sanitizers apply to everything built (project code, tests, tools).
+if(LINS_SANITIZE STREQUAL "address")
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+elseif(LINS_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+elseif(NOT LINS_SANITIZE STREQUAL "")
+  message(FATAL_ERROR "LINS_SANITIZE must be '', 'address' or 'thread'")
+endif()
+
+# Project-code defaults: C++20, warnings (as errors), include roots.
+add_library(lins_options INTERFACE)
+target_compile_features(lins_options INTERFACE cxx_std_20)
+target_compile_options(lins_options INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align -Woverloaded-virtual
+  -Wnull-dereference -Wdouble-promotion -Wimplicit-fallthrough
+  $<$<BOOL:${LINS_WERROR}>:-Werror>)
+target_include_directories(lins_options INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+
+# Header-only shared types (include/lins/common).
+add_library(lins_common INTERFACE)
+target_link_libraries(lins_common INTERFACE lins_options)
+
+# Layers, in dependency order. Each subdirectory defines its own library target.
+foreach(dir drivers src/core src/io src/estimator src/mapping src/pipeline src/app tools)
+  if(EXISTS "${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt")
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+
+if(LINS_BUILD_TESTS OR LINS_BUILD_BENCHMARKS OR LINS_BUILD_FUZZERS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# Install: binaries come from their own CMakeLists; config and the unit from here.
+install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_SYSCONFDIR}/linsd FILES_MATCHING PATTERN "*.yaml")
+if(EXISTS "${PROJECT_SOURCE_DIR}/systemd/CMakeLists.txt")
+  add_subdirectory(systemd)
+endif()

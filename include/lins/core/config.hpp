@@ -1,0 +1,63 @@
+// The run configuration: an aggregate with sane defaults (SI units). Loaded from YAML by
+// load_config() (config_loader.hpp); every key can be overridden with --set key=value.
+// Key names are part of the interface (tools, tests and users refer to them).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "lins/common/lidar_types.hpp"
+
+namespace lins {
+
+struct LidarConfig {
+  LidarModel model = LidarModel::kVlp16;          ///< lidar.model: vlp16 | vlp16_hires | rs16 (wins over the packet byte)
+  std::string bind_address = "0.0.0.0";           ///< lidar.bind_address
+  std::uint16_t port = 2368;                      ///< lidar.port: data (Velodyne 2368, RS-16 MSOP 6699)
+  std::uint16_t aux_port = 8308;                  ///< lidar.aux_port: Velodyne position 8308, RS-16 DIFOP 7788
+  std::string sensor_address = "192.168.1.201";   ///< lidar.sensor_address: the only source accepted ("" = any)
+  double min_range = 0.4;                         ///< lidar.min_range, m
+  double max_range = 130.0;                       ///< lidar.max_range, m
+  double cut_azimuth_deg = 0.0;                   ///< lidar.cut_azimuth_deg: revolution boundary, deg [0,360)
+  std::uint32_t max_columns = 4000;               ///< lidar.max_columns: firings per revolution the pool is sized for
+  std::uint32_t scan_pool_size = 8;               ///< lidar.scan_pool_size: scan buffers allocated at start-up
+  std::uint32_t receive_buffer_bytes = 4u << 20;  ///< lidar.receive_buffer_bytes: SO_RCVBUF request
+  std::vector<double> vertical_angles_deg;        ///< lidar.vertical_angles_deg: RS-16 fallback (packet order), empty = nominal
+  double rs16_distance_resolution = 0.005;        ///< lidar.rs16_distance_resolution, m per LSB (0.005 or 0.01)
+};
+
+struct ImuNoise {
+  double accel_density = 0.0014;      ///< imu.noise.accel_density, m/s^2/sqrt(Hz) (MTi-G-710: 60 ug/sqrt(Hz))
+  double gyro_density = 1.7e-4;       ///< imu.noise.gyro_density, rad/s/sqrt(Hz) (0.01 deg/s/sqrt(Hz))
+  double accel_bias_walk = 1.0e-4;    ///< imu.noise.accel_bias_walk, m/s^3/sqrt(Hz)
+  double gyro_bias_walk = 1.0e-5;     ///< imu.noise.gyro_bias_walk, rad/s^2/sqrt(Hz)
+};
+
+struct ImuConfig {
+  std::string device = "/dev/ttyUSB0";  ///< imu.device
+  std::uint32_t baud = 115200;          ///< imu.baud
+  double rate_hz = 400.0;               ///< imu.rate_hz: configured output rate
+  bool configure_device = true;         ///< imu.configure_device: send GoToConfig/SetOutputConfiguration/GoToMeasurement
+  ImuNoise noise;
+};
+
+struct ExtrinsicConfig {
+  std::array<double, 3> translation{0.0, 0.0, 0.0};          ///< extrinsic.lidar_in_imu.translation [x,y,z] m
+  std::array<double, 4> quaternion{0.0, 0.0, 0.0, 1.0};      ///< extrinsic.lidar_in_imu.quaternion [x,y,z,w]
+};
+
+struct OutputConfig {
+  std::string destination = "127.0.0.1:9870";  ///< output.destination host:port
+  std::string format = "linsd";                ///< output.format: linsd | mavlink
+};
+
+struct Config {
+  LidarConfig lidar;
+  ImuConfig imu;
+  ExtrinsicConfig extrinsic;  ///< extrinsic.lidar_in_imu.*
+  OutputConfig output;
+};
+
+}  // namespace lins

@@ -1,0 +1,54 @@
+# Tests (GoogleTest via ctest), benchmarks (Google Benchmark) and fuzzers (libFuzzer).
+include(GoogleTest)
+
+if(LINS_BUILD_TESTS OR LINS_BUILD_BENCHMARKS)
+  # Test support: shared-data lookup and a global allocation counter.
+  add_library(lins_test_support STATIC support/shared_data.cpp)
+  target_link_libraries(lins_test_support PUBLIC lins_options)
+  target_compile_definitions(lins_test_support PUBLIC LINS_SHARED_DIR="${LINS_SHARED_DIR}")
+  # Replaces global operator new/delete; link it only into programs that count allocations.
+  add_library(lins_alloc_counter OBJECT support/alloc_counter.cpp)
+  target_link_libraries(lins_alloc_counter PUBLIC lins_options)
+endif()
+
+# lins_add_gtest(NAME SOURCES... LIBS ...): one test binary, each TEST registered with ctest.
+function(lins_add_gtest name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} lins_test_support GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endfunction()
+
+# lins_add_benchmark(NAME SOURCES... LIBS ...)
+function(lins_add_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  if(LINS_BUILD_BENCHMARKS)
+    add_executable(${name} ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} lins_test_support benchmark::benchmark)
+  endif()
+endfunction()
+
+# lins_add_fuzzer(NAME SOURCE LIBS ...): a libFuzzer target (clang only).
+function(lins_add_fuzzer name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  if(LINS_BUILD_FUZZERS)
+    add_executable(${name} ${ARG_SOURCES})
+    target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS})
+    set_property(GLOBAL APPEND PROPERTY LINS_FUZZERS ${name})
+  endif()
+endfunction()
+
+if(LINS_BUILD_TESTS OR LINS_BUILD_BENCHMARKS)
+  find_package(GTest REQUIRED)
+  find_package(benchmark REQUIRED)
+endif()
+
+file(GLOB module_dirs LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/*")
+foreach(dir ${module_dirs})
+  if(IS_DIRECTORY ${dir} AND EXISTS "${dir}/CMakeLists.txt")
+    add_subdirectory(${dir})
+  endif()
+endforeach()
