@@ -14,6 +14,9 @@ endif()
 # lins_add_gtest(NAME SOURCES... LIBS ...): one test binary, each TEST registered with ctest.
 function(lins_add_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  if(NOT LINS_BUILD_TESTS)
+    return()
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} lins_test_support GTest::gtest GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
