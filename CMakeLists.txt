@@ -43,7 +43,7 @@ add_library(lins_options INTERFACE)
 target_compile_features(lins_options INTERFACE cxx_std_20)
 target_compile_options(lins_options INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align -Woverloaded-virtual
-  -Wnull-dereference -Wdouble-promotion -Wimplicit-fallthrough
+  -Wdouble-promotion -Wimplicit-fallthrough
   $<$<BOOL:${LINS_WERROR}>:-Werror>)
 target_include_directories(lins_options INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

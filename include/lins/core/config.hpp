@@ -1,6 +1,8 @@
 // The run configuration: an aggregate with sane defaults (SI units). Loaded from YAML by
 // load_config() (config_loader.hpp); every key can be overridden with --set key=value.
 // Key names are part of the interface (tools, tests and users refer to them).
+// Adding a field: add it here with its default, then one line in src/core/config_keys.cpp
+// (docs/config.md). A new section (estimator.*, mapping.*, ...) is a new member struct here.
 #pragma once
 
 #include <array>
@@ -26,6 +28,11 @@ struct LidarConfig {
   std::uint32_t receive_buffer_bytes = 4u << 20;  ///< lidar.receive_buffer_bytes: SO_RCVBUF request
   std::vector<double> vertical_angles_deg;        ///< lidar.vertical_angles_deg: RS-16 fallback (packet order), empty = nominal
   double rs16_distance_resolution = 0.005;        ///< lidar.rs16_distance_resolution, m per LSB (0.005 or 0.01)
+  std::uint32_t max_returns = 2;                  ///< lidar.max_returns: returns per firing the pool is sized for (1|2)
+  double max_scan_duration_s = 0.3;               ///< lidar.max_scan_duration_s: force a cut after this, s (> 1 rev at 300 rpm)
+  double max_clock_offset_s = 0.25;               ///< lidar.max_clock_offset_s: |sensor - receive| above this = not GPS locked, s
+
+  bool operator==(const LidarConfig&) const = default;
 };
 
 struct ImuNoise {
@@ -33,6 +40,8 @@ struct ImuNoise {
   double gyro_density = 1.7e-4;       ///< imu.noise.gyro_density, rad/s/sqrt(Hz) (0.01 deg/s/sqrt(Hz))
   double accel_bias_walk = 1.0e-4;    ///< imu.noise.accel_bias_walk, m/s^3/sqrt(Hz)
   double gyro_bias_walk = 1.0e-5;     ///< imu.noise.gyro_bias_walk, rad/s^2/sqrt(Hz)
+
+  bool operator==(const ImuNoise&) const = default;
 };
 
 struct ImuConfig {
@@ -40,17 +49,26 @@ struct ImuConfig {
   std::uint32_t baud = 115200;          ///< imu.baud
   double rate_hz = 400.0;               ///< imu.rate_hz: configured output rate
   bool configure_device = true;         ///< imu.configure_device: send GoToConfig/SetOutputConfiguration/GoToMeasurement
+  double clock_segment_s = 1.0;         ///< imu.clock_segment_s: offset-estimator segment (min per segment), s
+  std::uint32_t clock_segments = 16;    ///< imu.clock_segments: segments in the drift fit (history = product)
+  double clock_jump_s = 0.5;            ///< imu.clock_jump_s: offset change treated as a device reset / clock step, s
   ImuNoise noise;
+
+  bool operator==(const ImuConfig&) const = default;
 };
 
 struct ExtrinsicConfig {
   std::array<double, 3> translation{0.0, 0.0, 0.0};          ///< extrinsic.lidar_in_imu.translation [x,y,z] m
   std::array<double, 4> quaternion{0.0, 0.0, 0.0, 1.0};      ///< extrinsic.lidar_in_imu.quaternion [x,y,z,w]
+
+  bool operator==(const ExtrinsicConfig&) const = default;
 };
 
 struct OutputConfig {
   std::string destination = "127.0.0.1:9870";  ///< output.destination host:port
   std::string format = "linsd";                ///< output.format: linsd | mavlink
+
+  bool operator==(const OutputConfig&) const = default;
 };
 
 struct Config {
@@ -58,6 +76,8 @@ struct Config {
   ImuConfig imu;
   ExtrinsicConfig extrinsic;  ///< extrinsic.lidar_in_imu.*
   OutputConfig output;
+
+  bool operator==(const Config&) const = default;
 };
 
 }  // namespace lins

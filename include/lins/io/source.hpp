@@ -37,6 +37,7 @@ struct SourceStats {
   std::uint64_t filtered = 0;     ///< ignored: wrong port/address, non-UDP, unrelated traffic
   std::uint64_t truncated = 0;    ///< records shorter than they claim (caplen < UDP length, cut-off tail)
   std::uint64_t fragments = 0;    ///< IPv4 fragments (not reassembled, skipped)
+  std::uint64_t malformed = 0;    ///< inconsistent headers (bad IHL, UDP length < 8, ...)
   std::uint64_t oversize = 0;     ///< datagrams larger than the receive buffer allows
   std::uint64_t errors = 0;       ///< read errors
   std::uint64_t disconnects = 0;  ///< serial device disappeared

@@ -1,0 +1,8 @@
+# RoboSense RS-LiDAR-16: MSOP/DIFOP decoding, calibration and the test/simulator encoder.
+add_library(lins_robosense STATIC
+  rs16_time.cpp
+  rs16_difop.cpp
+  rs16_calibration.cpp
+  rs16_decoder.cpp
+  rs16_encoder.cpp)
+target_link_libraries(lins_robosense PUBLIC lins_common)

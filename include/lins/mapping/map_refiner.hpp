@@ -1,0 +1,73 @@
+// The mapping module (map-refined odometry, MRO): refines each pure-odometry pose against a
+// bounded local map of edge and planar features, then adds keyframe features to the map.
+// A plain stage object: process(input) -> output; the daemon runs it on its own thread.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <span>
+
+#include "lins/common/time.hpp"
+#include "lins/mapping/scan_to_map.hpp"
+#include "lins/mapping/voxel_map.hpp"
+
+namespace lins::mapping {
+
+struct MapRefinerParams {
+  VoxelMapParams edge_map{1.0F, 0.3F, 60'000};
+  VoxelMapParams plane_map{1.0F, 0.3F, 150'000};
+  VoxelMapParams global_map{0.5F, 0.25F, 400'000};  ///< what map.pcd holds (bounded)
+  ScanToMapParams matcher{};
+  float local_radius = 80.0F;          ///< m: local map voxels beyond this are evicted
+  double keyframe_distance = 1.0;      ///< m travelled before features are added again
+  double keyframe_angle = 0.15;        ///< rad turned before features are added again
+  std::uint32_t evict_every = 10;      ///< scans between eviction passes
+};
+
+struct MappingInput {
+  TimeNs time = 0;
+  Eigen::Isometry3d odometry_pose = Eigen::Isometry3d::Identity();  ///< PO: body in world
+  std::span<const Eigen::Vector3f> edges_body;   ///< deskewed, IMU body frame at `time`
+  std::span<const Eigen::Vector3f> planes_body;
+};
+
+struct MappingOutput {
+  TimeNs time = 0;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();        ///< MRO: body in world
+  Eigen::Isometry3d correction = Eigen::Isometry3d::Identity();  ///< pose * odometry_pose^-1
+  bool refined = false;       ///< false: the odometry pose was propagated by the last correction
+  bool keyframe = false;
+  std::uint8_t degenerate_mask = 0;
+  int iterations = 0;
+  int edge_matches = 0;
+  int plane_matches = 0;
+  std::int64_t process_ns = 0;  ///< wall time of this call (not used in any result)
+};
+
+class MapRefiner {
+ public:
+  explicit MapRefiner(const MapRefinerParams& params);
+
+  MappingOutput process(const MappingInput& in);
+
+  [[nodiscard]] const VoxelMap& global_map() const noexcept { return global_; }
+  [[nodiscard]] const VoxelMap& edge_map() const noexcept { return edges_; }
+  [[nodiscard]] const VoxelMap& plane_map() const noexcept { return planes_; }
+  [[nodiscard]] std::uint64_t keyframes() const noexcept { return keyframes_; }
+
+ private:
+  void insert_features(const Eigen::Isometry3d& pose, const MappingInput& in);
+  [[nodiscard]] bool is_keyframe(const Eigen::Isometry3d& pose) const;
+
+  MapRefinerParams params_;
+  ScanToMapMatcher matcher_;
+  VoxelMap edges_;
+  VoxelMap planes_;
+  VoxelMap global_;
+  Eigen::Isometry3d correction_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d last_keyframe_ = Eigen::Isometry3d::Identity();
+  std::uint64_t scans_ = 0;
+  std::uint64_t keyframes_ = 0;
+};
+
+}  // namespace lins::mapping

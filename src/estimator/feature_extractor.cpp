@@ -1,0 +1,156 @@
+// Range-image projection, ground extraction and the extract() orchestration.
+#include "lins/estimator/feature_extractor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace lins::estimator {
+namespace {
+
+constexpr float kDegToRad = std::numbers::pi_v<float> / 180.F;
+
+std::uint32_t columns_from(const LidarGeometry& g, const FeatureParams& p) {
+  if (p.columns > 0) return p.columns;
+  if (g.firing_period_s <= 0.F || g.nominal_rpm <= 0.F) {
+    throw std::invalid_argument("LidarGeometry: firing_period_s and nominal_rpm must be > 0");
+  }
+  const double rev_s = 60.0 / static_cast<double>(g.nominal_rpm);
+  return static_cast<std::uint32_t>(std::lround(rev_s / static_cast<double>(g.firing_period_s)));
+}
+
+}  // namespace
+
+FeatureExtractor::FeatureExtractor(const LidarGeometry& geometry, const FeatureParams& params,
+                                   std::size_t max_scan_points)
+    : params_(params),
+      rows_(geometry.rings),
+      cols_(columns_from(geometry, params)),
+      less_flat_candidates_(max_scan_points),
+      downsampler_(max_scan_points) {
+  if (rows_ < 2 || rows_ > LidarGeometry::kMaxRings || cols_ < 16 || cols_ > 65535) {
+    throw std::invalid_argument("FeatureExtractor: bad ring or column count");
+  }
+  for (std::uint32_t r = 0; r < rows_; ++r) {
+    if (geometry.ring_elevation_rad[r] < params.ground_max_elevation_deg * kDegToRad) {
+      ground_rings_ = r + 1;
+    }
+  }
+  max_ground_slope_rad_ = params.ground_max_slope_deg * kDegToRad;
+  tan_ground_slope_ = std::tan(max_ground_slope_rad_);
+  mount_rad_ = params.sensor_mount_angle_deg * kDegToRad;
+  const float cot_theta = 1.F / std::tan(params.segment_theta_deg * kDegToRad);
+  const float h_res = 2.F * std::numbers::pi_v<float> / static_cast<float>(cols_);
+  h_cos_ = std::cos(h_res);
+  h_sin_cot_ = std::sin(h_res) * cot_theta;
+  v_cos_.assign(rows_, 1.F);
+  v_sin_cot_.assign(rows_, 0.F);
+  for (std::uint32_t r = 0; r + 1 < rows_; ++r) {
+    const float a = std::fabs(geometry.ring_elevation_rad[r + 1] - geometry.ring_elevation_rad[r]);
+    v_cos_[r] = std::cos(a);
+    v_sin_cot_[r] = std::sin(a) * cot_theta;
+  }
+  const std::size_t cells = static_cast<std::size_t>(rows_) * cols_;
+  range_.assign(cells, 0.F);
+  index_.assign(cells, -1);
+  label_.assign(cells, kNoSegment);
+  ground_.assign(cells, 0);
+  queue_.assign(cells, 0);
+  ring_hit_.assign(rows_, 0);
+  seg_.assign(cells, SegPoint{});
+  ring_start_.assign(rows_, 0);
+  ring_end_.assign(rows_, 0);
+  curvature_.assign(cells, 0.F);
+  picked_.assign(cells, 0);
+  kind_.assign(cells, 0);
+  sort_keys_.assign(cells, 0);
+}
+
+std::size_t FeatureExtractor::max_edges() const noexcept {
+  return static_cast<std::size_t>(rows_) * params_.sectors * params_.max_less_sharp;
+}
+
+std::size_t FeatureExtractor::max_planes() const noexcept {
+  return static_cast<std::size_t>(rows_) * cols_;
+}
+
+void FeatureExtractor::project(std::span<const LidarPoint> points) {
+  std::fill(range_.begin(), range_.end(), 0.F);
+  std::fill(label_.begin(), label_.end(), kNoSegment);
+  std::fill(ground_.begin(), ground_.end(), std::uint8_t{0});
+  const float min_r2 = params_.min_range * params_.min_range;
+  const float max_r2 = params_.max_range * params_.max_range;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const LidarPoint& p = points[i];
+    if (p.ring >= rows_ || p.azimuth_cdeg >= 36000) continue;
+    const float r2 = p.x * p.x + p.y * p.y + p.z * p.z;
+    if (!(r2 >= min_r2 && r2 <= max_r2)) continue;  // also rejects NaN
+    const std::uint32_t col = static_cast<std::uint32_t>(p.azimuth_cdeg) * cols_ / 36000U;
+    const std::size_t cell = static_cast<std::size_t>(p.ring) * cols_ + col;
+    if (range_[cell] > 0.F) continue;  // keep the first return of a cell
+    range_[cell] = std::sqrt(r2);
+    index_[cell] = static_cast<std::int32_t>(i);
+    label_[cell] = kUnlabelled;
+    ++stats_.projected;
+  }
+}
+
+void FeatureExtractor::mark_ground(std::span<const LidarPoint> points) {
+  for (std::uint32_t c = 0; c < cols_; ++c) {
+    for (std::uint32_t r = 0; r + 1 < ground_rings_; ++r) {
+      const std::size_t lo = static_cast<std::size_t>(r) * cols_ + c;
+      const std::size_t hi = lo + cols_;
+      if (range_[lo] <= 0.F || range_[hi] <= 0.F) continue;
+      const LidarPoint& a = points[static_cast<std::size_t>(index_[lo])];
+      const LidarPoint& b = points[static_cast<std::size_t>(index_[hi])];
+      const float dx = b.x - a.x, dy = b.y - a.y, dz = b.z - a.z;
+      const float horizontal = std::sqrt(dx * dx + dy * dy);
+      // |atan2(dz, horizontal) - mount| <= slope; without a mount angle as a tangent compare.
+      const bool flat = mount_rad_ == 0.F
+                            ? std::fabs(dz) <= tan_ground_slope_ * horizontal
+                            : std::fabs(std::atan2(dz, horizontal) - mount_rad_) <=
+                                  max_ground_slope_rad_;
+      if (flat) {
+        ground_[lo] = 1;
+        ground_[hi] = 1;
+      }
+    }
+  }
+  for (std::size_t cell = 0; cell < ground_.size(); ++cell) {
+    if (ground_[cell] != 0) {
+      label_[cell] = kNoSegment;
+      ++stats_.ground;
+    }
+  }
+}
+
+FeaturePoint FeatureExtractor::to_feature(const LidarPoint& p) const {
+  FeaturePoint f;
+  f.x = p.x;
+  f.y = p.y;
+  f.z = p.z;
+  f.intensity = p.intensity;
+  f.time_ns = p.time_ns;
+  f.ring = p.ring;
+  return f;
+}
+
+void FeatureExtractor::extract(std::span<const LidarPoint> points, FeatureSet& out) {
+  out.clear();
+  stats_ = FeatureStats{};
+  stats_.input_points = static_cast<std::uint32_t>(points.size());
+  project(points);
+  mark_ground(points);
+  segment();
+  build_segmented_cloud();
+  compute_curvature();
+  reject_unreliable();
+  less_flat_candidates_.clear();
+  for (std::uint32_t r = 0; r < rows_; ++r) {
+    select_ring(r, points, out);
+  }
+  downsampler_.downsample(less_flat_candidates_.span(), params_.less_flat_voxel, out.less_flat);
+}
+
+}  // namespace lins::estimator

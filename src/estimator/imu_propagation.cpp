@@ -1,0 +1,58 @@
+#include "lins/estimator/imu_propagation.hpp"
+
+namespace lins::estimator {
+
+StateCov error_state_transition(const Mat3& r, const Vec3& a_hat, const Vec3& w_hat) {
+  StateCov f = StateCov::Zero();
+  f.block<3, 3>(kIdxP, kIdxV) = Mat3::Identity();
+  f.block<3, 3>(kIdxV, kIdxTheta) = -r * skew(a_hat);
+  f.block<3, 3>(kIdxV, kIdxBa) = -r;
+  f.block<3, 3>(kIdxV, kIdxG) = Mat3::Identity();
+  f.block<3, 3>(kIdxTheta, kIdxTheta) = -skew(w_hat);
+  f.block<3, 3>(kIdxTheta, kIdxBg) = -Mat3::Identity();
+  return f;
+}
+
+NoiseJacobian noise_jacobian(const Mat3& r) {
+  NoiseJacobian g = NoiseJacobian::Zero();
+  g.block<3, 3>(kIdxV, 0) = -r;
+  g.block<3, 3>(kIdxTheta, 3) = -Mat3::Identity();
+  g.block<3, 3>(kIdxBa, 6) = Mat3::Identity();
+  g.block<3, 3>(kIdxBg, 9) = Mat3::Identity();
+  return g;
+}
+
+void propagate_nominal(LocalState& x, const ImuReading& r0, const ImuReading& r1, double dt) {
+  const Vec3 w_mid = 0.5 * (r0.gyro + r1.gyro) - x.bg;
+  const Mat3 r_begin = x.q.toRotationMatrix();
+  const Quat q_end = (x.q * exp_quat(w_mid * dt)).normalized();
+  const Mat3 r_end = q_end.toRotationMatrix();
+  const Vec3 a0 = r_begin * (r0.accel - x.ba) + x.g;
+  const Vec3 a1 = r_end * (r1.accel - x.ba) + x.g;
+  const Vec3 a_mid = 0.5 * (a0 + a1);
+  x.p += x.v * dt + 0.5 * a_mid * dt * dt;
+  x.v += a_mid * dt;
+  x.q = q_end;
+}
+
+void propagate_covariance(StateCov& p, const LocalState& x_begin, const ImuReading& r0,
+                          const ImuReading& r1, double dt, const ImuNoiseDensity& noise) {
+  const Vec3 w_hat = 0.5 * (r0.gyro + r1.gyro) - x_begin.bg;
+  const Vec3 a_hat = 0.5 * (r0.accel + r1.accel) - x_begin.ba;
+  const Mat3 r_mid = (x_begin.q * exp_quat(0.5 * dt * w_hat)).toRotationMatrix();
+  StateCov phi = StateCov::Identity() + error_state_transition(r_mid, a_hat, w_hat) * dt;
+  // (G dt) Q (G dt)^T with Q = diag(density^2 / dt): each block is G_i density^2 G_i^T dt.
+  // G's blocks are R, I or 0, so the product is formed blockwise without the 18x12 multiply.
+  const double qa = noise.accel * noise.accel * dt;
+  const double qg = noise.gyro * noise.gyro * dt;
+  const double qba = noise.accel_bias_walk * noise.accel_bias_walk * dt;
+  const double qbg = noise.gyro_bias_walk * noise.gyro_bias_walk * dt;
+  StateCov next = phi * p * phi.transpose();
+  next.block<3, 3>(kIdxV, kIdxV) += qa * Mat3::Identity();  // (-R) qa (-R)^T = qa I
+  next.block<3, 3>(kIdxTheta, kIdxTheta) += qg * Mat3::Identity();
+  next.block<3, 3>(kIdxBa, kIdxBa) += qba * Mat3::Identity();
+  next.block<3, 3>(kIdxBg, kIdxBg) += qbg * Mat3::Identity();
+  p = 0.5 * (next + next.transpose());
+}
+
+}  // namespace lins::estimator
