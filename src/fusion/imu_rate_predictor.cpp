@@ -1,0 +1,151 @@
+#include "lins/fusion/imu_rate_predictor.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lins::fusion {
+
+namespace {
+
+Eigen::Vector3d rot_log(const Eigen::Matrix3d& r) {
+  const Eigen::AngleAxisd aa(r);
+  return aa.axis() * aa.angle();
+}
+
+Eigen::Matrix3d rot_exp(const Eigen::Vector3d& w) {
+  const double th = w.norm();
+  if (th < 1e-12) return Eigen::Matrix3d::Identity();
+  return Eigen::AngleAxisd(th, w / th).toRotationMatrix();
+}
+
+/// Shrinks `offset` toward zero by the exponential decay over dt, at most `max_step` in norm.
+/// Returns the change applied.
+Eigen::Vector3d decay(Eigen::Vector3d& offset, double dt, double tau, double max_step) {
+  Eigen::Vector3d step = offset * (1.0 - std::exp(-dt / tau));
+  const double n = step.norm();
+  if (n > max_step) step *= max_step / n;
+  offset -= step;
+  return -step;
+}
+
+ImuSample interpolate(const ImuSample& a, const ImuSample& b, TimeNs t) {
+  ImuSample s = a;
+  const double span = static_cast<double>(b.time - a.time);
+  const double f = span > 0 ? static_cast<double>(t - a.time) / span : 0.0;
+  for (int i = 0; i < 3; ++i) {
+    s.accel[i] = a.accel[i] + f * (b.accel[i] - a.accel[i]);
+    s.gyro[i] = a.gyro[i] + f * (b.gyro[i] - a.gyro[i]);
+  }
+  s.time = t;
+  return s;
+}
+
+}  // namespace
+
+ImuRatePredictor::ImuRatePredictor(const PredictorParams& params)
+    : params_(params), ring_(std::max<std::uint32_t>(params.ring_capacity, 2U)) {}
+
+void ImuRatePredictor::push(const ImuSample& s) {
+  const auto cap = static_cast<std::uint32_t>(ring_.size());
+  if (size_ == cap) {
+    ring_[head_] = s;  // overwrite the oldest
+    head_ = (head_ + 1U) % cap;
+  } else {
+    ring_[(head_ + size_) % cap] = s;
+    ++size_;
+  }
+}
+
+void ImuRatePredictor::blend_step(double dt) {
+  if (!(dt > 0.0)) return;
+  const Eigen::Vector3d dp = decay(offset_p_, dt, params_.blend_time_constant,
+                                   params_.max_correction_speed * dt);
+  offset_velocity_ = dp / dt;
+  decay(offset_rot_, dt, params_.blend_time_constant, params_.max_correction_rate * dt);
+}
+
+PublishedPose ImuRatePredictor::process_imu(const ImuSample& s) {
+  if (size_ > 0 && s.time <= at(size_ - 1).time) {
+    return make_output(at(size_ - 1));  // out-of-order sample: republish, do not integrate
+  }
+  const bool has_prev = size_ > 0;
+  const ImuSample prev = has_prev ? at(size_ - 1) : s;
+  push(s);
+  if (have_estimate_ && has_prev && current_.time < s.time) {
+    propagate(current_, current_.time > prev.time ? interpolate(prev, s, current_.time) : prev, s);
+    blend_step(to_seconds(s.time - prev.time));
+  }
+  PublishedPose out = make_output(s);
+  reset_pending_ = false;  // kReset is reported on exactly one published pose
+  return out;
+}
+
+void ImuRatePredictor::process_estimate(const NavState& state,
+                                        const Eigen::Matrix<double, 6, 6>& covariance,
+                                        PoseStatus status, bool reset) {
+  NavState n = state;
+  // Re-propagate with every buffered sample after the estimate's time.
+  std::uint32_t i = 0;
+  while (i < size_ && at(i).time <= state.time) ++i;
+  if (i == 0 && size_ > 0) {
+    ++too_old_;  // older than the ring: propagate from the oldest sample we still have
+    n.time = at(0).time;
+  }
+  for (; i < size_; ++i) {
+    const ImuSample& b = at(i);
+    const ImuSample a = (i > 0 && at(i - 1).time <= n.time) ? interpolate(at(i - 1), b, n.time) : b;
+    if (a.time < b.time) propagate(n, a, b);
+  }
+  const bool snap = !have_estimate_ || reset ||
+                    (current_.p + offset_p_ - n.p).norm() > params_.snap_distance;
+  if (snap) {
+    offset_p_.setZero();
+    offset_rot_.setZero();
+  } else {
+    // Keep the published pose where it is: the difference becomes an offset blended out later.
+    const Eigen::Vector3d published_p = current_.p + offset_p_;
+    const Eigen::Matrix3d published_r = rot_exp(offset_rot_) * current_.q.toRotationMatrix();
+    offset_p_ = published_p - n.p;
+    offset_rot_ = rot_log(published_r * n.q.toRotationMatrix().transpose());
+  }
+  offset_velocity_.setZero();
+  if (reset) {
+    ++reset_counter_;
+    reset_pending_ = true;
+  }
+  current_ = n;
+  covariance_ = covariance;
+  estimate_time_ = state.time;
+  status_ = status;
+  have_estimate_ = true;
+}
+
+PublishedPose ImuRatePredictor::make_output(const ImuSample& s) const {
+  PublishedPose out;
+  out.time = s.time;
+  out.reset_counter = reset_counter_;
+  if (!have_estimate_) {
+    out.status = PoseStatus::kInitializing;
+    return out;
+  }
+  out.p = current_.p + offset_p_;
+  out.q = Eigen::Quaterniond(rot_exp(offset_rot_) * current_.q.toRotationMatrix()).normalized();
+  out.v = current_.v + offset_velocity_;
+  out.omega = Eigen::Vector3d(s.gyro[0], s.gyro[1], s.gyro[2]) - current_.bg;
+  const double age = std::max(0.0, to_seconds(s.time - estimate_time_));
+  out.covariance = covariance_;
+  for (int k = 0; k < 3; ++k) {
+    out.covariance(k, k) += params_.position_random_walk * age;
+    out.covariance(k + 3, k + 3) += params_.attitude_random_walk * age;
+  }
+  if (reset_pending_) {
+    out.status = PoseStatus::kReset;
+  } else if (age > params_.imu_only_after) {
+    out.status = PoseStatus::kImuOnly;
+  } else {
+    out.status = status_;
+  }
+  return out;
+}
+
+}  // namespace lins::fusion
