@@ -58,8 +58,8 @@ void ImuRatePredictor::push(const ImuSample& s) {
 
 void ImuRatePredictor::blend_step(double dt) {
   if (!(dt > 0.0)) return;
-  const Eigen::Vector3d dp = decay(offset_p_, dt, params_.blend_time_constant,
-                                   params_.max_correction_speed * dt);
+  const Eigen::Vector3d dp =
+      decay(offset_p_, dt, params_.blend_time_constant, params_.max_correction_speed * dt);
   offset_velocity_ = dp / dt;
   decay(offset_rot_, dt, params_.blend_time_constant, params_.max_correction_rate * dt);
 }
@@ -96,8 +96,8 @@ void ImuRatePredictor::process_estimate(const NavState& state,
     const ImuSample a = (i > 0 && at(i - 1).time <= n.time) ? interpolate(at(i - 1), b, n.time) : b;
     if (a.time < b.time) propagate(n, a, b);
   }
-  const bool snap = !have_estimate_ || reset ||
-                    (current_.p + offset_p_ - n.p).norm() > params_.snap_distance;
+  const bool snap =
+      !have_estimate_ || reset || (current_.p + offset_p_ - n.p).norm() > params_.snap_distance;
   if (snap) {
     offset_p_.setZero();
     offset_rot_.setZero();

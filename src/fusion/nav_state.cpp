@@ -3,11 +3,14 @@
 namespace lins::fusion {
 
 namespace {
-Eigen::Vector3d vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+Eigen::Vector3d vec(const std::array<double, 3>& a) {
+  return {a[0], a[1], a[2]};
+}
 
 Eigen::Quaterniond quat_exp(const Eigen::Vector3d& w) {
   const double th = w.norm();
-  if (th < 1e-12) return Eigen::Quaterniond(1.0, 0.5 * w.x(), 0.5 * w.y(), 0.5 * w.z()).normalized();
+  if (th < 1e-12)
+    return Eigen::Quaterniond(1.0, 0.5 * w.x(), 0.5 * w.y(), 0.5 * w.z()).normalized();
   return Eigen::Quaterniond(Eigen::AngleAxisd(th, w / th));
 }
 }  // namespace

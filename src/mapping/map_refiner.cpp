@@ -1,7 +1,10 @@
 #include "lins/mapping/map_refiner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+
+#include "lins/mapping/pcd_writer.hpp"
 
 namespace lins::mapping {
 
@@ -10,7 +13,8 @@ MapRefiner::MapRefiner(const MapRefinerParams& params)
       matcher_(params.matcher),
       edges_(params.edge_map),
       planes_(params.plane_map),
-      global_(params.global_map) {}
+      store_(params.keyframe_capacity, params.keyframe_max_edges, params.keyframe_max_planes),
+      loops_(params.loop) {}
 
 bool MapRefiner::is_keyframe(const Eigen::Isometry3d& pose) const {
   if (keyframes_ == 0) return true;
@@ -19,18 +23,36 @@ bool MapRefiner::is_keyframe(const Eigen::Isometry3d& pose) const {
   return d.translation().norm() >= params_.keyframe_distance || angle >= params_.keyframe_angle;
 }
 
-void MapRefiner::insert_features(const Eigen::Isometry3d& pose, const MappingInput& in) {
+void MapRefiner::insert_features(const Eigen::Isometry3d& pose,
+                                 std::span<const Eigen::Vector3f> edges,
+                                 std::span<const Eigen::Vector3f> planes) {
   const Eigen::Isometry3f pf = pose.cast<float>();
-  for (const Eigen::Vector3f& p : in.edges_body) {
-    const Eigen::Vector3f w = pf * p;
-    edges_.insert(w);
-    global_.insert(w);
+  for (const Eigen::Vector3f& p : edges) edges_.insert(pf * p);
+  for (const Eigen::Vector3f& p : planes) planes_.insert(pf * p);
+}
+
+void MapRefiner::rebuild_local_map() {
+  edges_.clear();
+  planes_.clear();
+  const std::uint32_t n = store_.size();
+  const std::uint32_t first = n > params_.rebuild_keyframes ? n - params_.rebuild_keyframes : 0;
+  for (std::uint32_t i = n; i-- > first;) {  // newest first: they win the voxel slots
+    insert_features(store_.at(i).pose, store_.edges(i), store_.planes(i));
   }
-  for (const Eigen::Vector3f& p : in.planes_body) {
-    const Eigen::Vector3f w = pf * p;
-    planes_.insert(w);
-    global_.insert(w);
+}
+
+std::uint64_t MapRefiner::save_map(const std::filesystem::path& path, float voxel) const {
+  std::uint64_t total = 0;
+  for (std::uint32_t i = 0; i < store_.size(); ++i)
+    total += store_.edges(i).size() + store_.planes(i).size();
+  VoxelMap map(
+      {voxel * 4.0F, voxel, static_cast<std::uint32_t>(std::max<std::uint64_t>(total / 4, 16))});
+  for (std::uint32_t i = 0; i < store_.size(); ++i) {
+    const Eigen::Isometry3f t = store_.at(i).pose.cast<float>();
+    for (const auto& p : store_.edges(i)) map.insert(t * p);
+    for (const auto& p : store_.planes(i)) map.insert(t * p);
   }
+  return write_pcd(path, map);
 }
 
 MappingOutput MapRefiner::process(const MappingInput& in) {
@@ -40,16 +62,15 @@ MappingOutput MapRefiner::process(const MappingInput& in) {
   const Eigen::Isometry3d guess = correction_ * in.odometry_pose;
   Eigen::Isometry3d pose = guess;
   if (keyframes_ > 0) {
-    const ScanToMapResult r =
-        matcher_.match(guess, in.edges_body, in.planes_body, edges_, planes_);
+    const ScanToMapResult r = matcher_.match(guess, in.edges_body, in.planes_body, edges_, planes_);
     out.iterations = r.iterations;
     out.edge_matches = r.edge_matches;
     out.plane_matches = r.plane_matches;
     out.degenerate_mask = r.degenerate_mask;
     // Accept a refinement only when it is finite and does not jump implausibly.
     const Eigen::Isometry3d step = guess.inverse() * r.pose;
-    const bool plausible = r.ok && step.translation().norm() < 2.0 &&
-                           Eigen::AngleAxisd(step.linear()).angle() < 0.3;
+    const bool plausible =
+        r.ok && step.translation().norm() < 2.0 && Eigen::AngleAxisd(step.linear()).angle() < 0.3;
     if (plausible) {
       pose = r.pose;
       out.refined = true;
@@ -57,10 +78,19 @@ MappingOutput MapRefiner::process(const MappingInput& in) {
     }
   }
   if (keyframes_ == 0 || (out.refined && is_keyframe(pose))) {
-    insert_features(pose, in);
+    insert_features(pose, in.edges_body, in.planes_body);
+    store_.add(in.time, pose, in.edges_body, in.planes_body);
     last_keyframe_ = pose;
     ++keyframes_;
     out.keyframe = true;
+    if (const auto loop = loops_.try_close(store_)) {
+      const Eigen::Isometry3d delta = LoopCloser::distribute(store_, *loop);
+      pose = delta * pose;
+      correction_ = delta * correction_;
+      last_keyframe_ = pose;
+      rebuild_local_map();
+      out.loop_closed = true;
+    }
   }
   if (++scans_ % params_.evict_every == 0) {
     const Eigen::Vector3f c = pose.translation().cast<float>();
@@ -69,9 +99,9 @@ MappingOutput MapRefiner::process(const MappingInput& in) {
   }
   out.pose = pose;
   out.correction = correction_;
-  out.process_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                       std::chrono::steady_clock::now() - t0)
-                       .count();
+  out.process_ns =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0)
+          .count();
   return out;
 }
 

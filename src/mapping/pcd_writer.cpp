@@ -10,10 +10,14 @@ std::uint64_t write_pcd(const std::filesystem::path& path, const VoxelMap& map) 
   std::FILE* f = std::fopen(path.c_str(), "wb");
   if (f == nullptr) throw std::runtime_error("cannot write map " + path.string());
   const std::uint64_t n = map.point_count();
-  const std::string header = "# .PCD v0.7 - Point Cloud Data file format (linsd map)\n"
-                             "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
-                             "WIDTH " + std::to_string(n) + "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\n"
-                             "POINTS " + std::to_string(n) + "\nDATA binary\n";
+  const std::string header =
+      "# .PCD v0.7 - Point Cloud Data file format (linsd map)\n"
+      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+      "WIDTH " +
+      std::to_string(n) +
+      "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\n"
+      "POINTS " +
+      std::to_string(n) + "\nDATA binary\n";
   bool ok = std::fwrite(header.data(), 1, header.size(), f) == header.size();
   std::uint64_t written = 0;
   map.for_each_point([&](const Eigen::Vector3f& p) {

@@ -55,7 +55,7 @@ void ScanToMapMatcher::accumulate_edges(const Eigen::Isometry3d& pose,
       cov.noalias() += d * d.transpose();
     }
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
-    const Eigen::Vector3d ev = es.eigenvalues();  // ascending
+    const Eigen::Vector3d ev = es.eigenvalues();                                 // ascending
     if (ev(2) < static_cast<double>(params_.edge_line_ratio) * ev(1)) continue;  // not a line
     const Eigen::Vector3d u = es.eigenvectors().col(2);
     const Eigen::Vector3d e = (pw - c) - u * u.dot(pw - c);  // perpendicular offset

@@ -1,5 +1,6 @@
 #include "lins/mapping/voxel_map.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace lins::mapping {
@@ -117,6 +118,18 @@ void VoxelMap::nearest(const Eigen::Vector3f& q, int k, float max_dist, Neighbou
     const std::uint32_t v = find(kk);
     if (v != kEmpty) scan_voxel(v, q, k, max_sq, out);
   }
+}
+
+void VoxelMap::clear() {
+  std::fill(slots_.begin(), slots_.end(), kEmpty);
+  free_list_.clear();
+  for (std::uint32_t i = static_cast<std::uint32_t>(voxels_.size()); i > 0; --i) {
+    voxels_[i - 1].used = false;
+    voxels_[i - 1].count = 0;
+    free_list_.push_back(i - 1);
+  }
+  used_voxels_ = 0;
+  points_ = 0;
 }
 
 void VoxelMap::erase_slot(std::uint32_t slot) {

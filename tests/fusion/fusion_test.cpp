@@ -9,8 +9,8 @@
 namespace lins::fusion {
 namespace {
 
-constexpr double kRadius = 20.0;   // m
-constexpr double kOmega = 0.25;    // rad/s -> 5 m/s
+constexpr double kRadius = 20.0;  // m
+constexpr double kOmega = 0.25;   // rad/s -> 5 m/s
 constexpr double kG = 9.80665;
 constexpr TimeNs kT0 = 1'700'000'000LL * kNsPerSec;
 constexpr TimeNs kImuPeriod = 2'500'000;  // 400 Hz
@@ -38,7 +38,9 @@ ImuSample imu_at(TimeNs t) {
   return m;
 }
 
-Eigen::Matrix<double, 6, 6> small_cov() { return Eigen::Matrix<double, 6, 6>::Identity() * 1e-4; }
+Eigen::Matrix<double, 6, 6> small_cov() {
+  return Eigen::Matrix<double, 6, 6>::Identity() * 1e-4;
+}
 
 TEST(FusionPredictor, InitializingUntilTheFirstEstimate) {
   ImuRatePredictor pred(PredictorParams{});
@@ -136,7 +138,8 @@ TEST(FusionPredictor, NoAllocationInSteadyState) {
   for (int k = 100; k < 3000; ++k) {
     const TimeNs t = kT0 + k * kImuPeriod;
     pred.process_imu(imu_at(t));
-    if (k % 40 == 0) pred.process_estimate(truth_at(t - 100'000'000), small_cov(), PoseStatus::kTracking, false);
+    if (k % 40 == 0)
+      pred.process_estimate(truth_at(t - 100'000'000), small_cov(), PoseStatus::kTracking, false);
   }
   EXPECT_EQ(scope.count(), 0U);
 }

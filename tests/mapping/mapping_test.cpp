@@ -2,9 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <cstring>
+#include <optional>
 #include <random>
 
 #include "lins/mapping/map_refiner.hpp"
@@ -17,7 +18,8 @@
 namespace lins::mapping {
 namespace {
 
-Eigen::Isometry3d make_pose(double x, double y, double z, double yaw, double pitch = 0, double roll = 0) {
+Eigen::Isometry3d make_pose(double x, double y, double z, double yaw, double pitch = 0,
+                            double roll = 0) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
                 Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
@@ -119,11 +121,14 @@ TEST_F(MappingScanToMap, RecoversAKnownOffset) {
   const Eigen::Isometry3d guess = truth * make_pose(0.25, -0.2, 0.05, 0.04);
   ScanToMapParams params;
   params.max_iterations = 15;
-  const ScanToMapResult r = ScanToMapMatcher(params).match(guess, edges_, planes_, edge_map_, plane_map_);
+  const ScanToMapResult r =
+      ScanToMapMatcher(params).match(guess, edges_, planes_, edge_map_, plane_map_);
   ASSERT_TRUE(r.ok);
   EXPECT_EQ(r.degenerate_mask, 0);
   EXPECT_LT((r.pose.translation() - truth.translation()).norm(), 0.02);
-  EXPECT_LT(rot_err(r.pose, truth), 0.002) << "iterations " << r.iterations << " t_err " << (r.pose.translation() - truth.translation()).transpose();
+  EXPECT_LT(rot_err(r.pose, truth), 0.002)
+      << "iterations " << r.iterations << " t_err "
+      << (r.pose.translation() - truth.translation()).transpose();
   EXPECT_GT(r.plane_matches, 1000);
   EXPECT_GT(r.edge_matches, 50);
 }
@@ -145,8 +150,9 @@ TEST_F(MappingScanToMap, CorridorIsReportedDegenerateAndAlongAxisIsLeftAlone) {
 TEST_F(MappingScanToMap, TooFewFeaturesIsNotOk) {
   build(false);
   std::vector<Eigen::Vector3f> few(5, Eigen::Vector3f(0, 0, 0));
-  const ScanToMapResult r = ScanToMapMatcher(ScanToMapParams{}).match(
-      Eigen::Isometry3d::Identity(), few, few, edge_map_, plane_map_);
+  const ScanToMapResult r =
+      ScanToMapMatcher(ScanToMapParams{})
+          .match(Eigen::Isometry3d::Identity(), few, few, edge_map_, plane_map_);
   EXPECT_FALSE(r.ok);
 }
 
@@ -155,7 +161,6 @@ TEST(MappingRefiner, RefinedTrajectoryBeatsDriftingOdometryWithoutAllocating) {
   MapRefinerParams params;
   params.edge_map.max_voxels = 20'000;
   params.plane_map.max_voxels = 40'000;
-  params.global_map.max_voxels = 60'000;
   MapRefiner refiner(params);
   std::vector<Eigen::Vector3f> edges, planes;
   edges.reserve(20000);
@@ -164,10 +169,11 @@ TEST(MappingRefiner, RefinedTrajectoryBeatsDriftingOdometryWithoutAllocating) {
   std::uint64_t allocs_after_warmup = 0;
   for (int k = 0; k <= 60; ++k) {
     const double s = 0.3 * k;  // 0.3 m per scan along the yard, slowly turning
-    const Eigen::Isometry3d truth = make_pose(-15.0 + s, 0.4 * std::sin(0.1 * k), 1.0, 0.05 * std::sin(0.07 * k));
+    const Eigen::Isometry3d truth =
+        make_pose(-15.0 + s, 0.4 * std::sin(0.1 * k), 1.0, 0.05 * std::sin(0.07 * k));
     // Odometry drifts 2 % in distance and 0.1 deg/scan in yaw.
-    const Eigen::Isometry3d odom = make_pose(-15.0 + 1.02 * s, 0.4 * std::sin(0.1 * k) + 0.01 * s, 1.0,
-                                             0.05 * std::sin(0.07 * k) + 0.00175 * k);
+    const Eigen::Isometry3d odom = make_pose(-15.0 + 1.02 * s, 0.4 * std::sin(0.1 * k) + 0.01 * s,
+                                             1.0, 0.05 * std::sin(0.07 * k) + 0.00175 * k);
     test::observe(scene, truth, 30.F, 0.01F, static_cast<unsigned>(k), edges, planes);
     MappingInput in{k * 100'000'000LL, odom, edges, planes};
     lins::test::AllocationScope scope;
@@ -183,6 +189,73 @@ TEST(MappingRefiner, RefinedTrajectoryBeatsDriftingOdometryWithoutAllocating) {
   EXPECT_LT(mro_err, 0.05);
   EXPECT_EQ(allocs_after_warmup, 0U);
   EXPECT_GT(refiner.keyframes(), 5U);
+}
+
+TEST(MappingLoopClosure, ClosesADriftedLoopAndCorrectsTheChain) {
+  const auto scene = test::make_city_block(21);
+  LoopClosureParams lp;
+  lp.enabled = true;
+  lp.min_age = 20.0;
+  lp.min_travel = 40.0;
+  KeyframeStore store(400, 150, 800);
+  LoopCloser closer(lp);
+  std::vector<Eigen::Vector3f> edges, planes;
+  std::optional<LoopResult> loop;
+  std::vector<Eigen::Isometry3d> truths;
+  const double r = 12.5;  // a loop around the centre block, one keyframe per metre at 2 m/s
+  const int n = static_cast<int>(2 * M_PI * r) + 3;
+  Eigen::Isometry3d drifted = Eigen::Isometry3d::Identity();
+  for (int k = 0; k <= n && !loop; ++k) {
+    const double a = static_cast<double>(k) / r - M_PI / 2;
+    const Eigen::Isometry3d truth = make_pose(r * std::cos(a), r * std::sin(a), 1.0, a + M_PI / 2);
+    if (k <= 15) {
+      drifted = truth;  // the first visit is mapped exactly, so the loop target is the truth
+    } else {
+      // Then odometry with 3 % scale error and 0.05 deg of extra yaw per metre.
+      Eigen::Isometry3d rel = truths.back().inverse() * truth;
+      rel.translation() *= 1.03;
+      drifted = drifted * rel * make_pose(0, 0, 0, 0.00087);
+    }
+    truths.push_back(truth);
+    test::observe(scene, truth, 30.F, 0.01F, static_cast<unsigned>(k), edges, planes);
+    store.add(k * 500'000'000LL, drifted, edges, planes);
+    loop = closer.try_close(store);
+  }
+  const LoopAttempt& la = closer.last_attempt();
+  ASSERT_TRUE(loop.has_value()) << "attempts " << closer.attempts() << " ratio " << la.inlier_ratio
+                                << " residual " << la.mean_residual << " degenerate "
+                                << int(la.degenerate_mask) << " ok " << la.registration_ok
+                                << " coarse shift " << la.coarse_shift;
+  const Eigen::Isometry3d before = store.at(loop->current).pose;
+  const Eigen::Isometry3d truth = truths[loop->current];
+  EXPECT_GT((before.translation() - truth.translation()).norm(), 0.4) << "the test must drift";
+  const Eigen::Isometry3d expected = truth;
+  EXPECT_LT((loop->corrected_pose.translation() - expected.translation()).norm(), 0.05);
+  EXPECT_LT(rot_err(loop->corrected_pose, expected), 0.005);
+  LoopCloser::distribute(store, *loop);
+  EXPECT_LT((store.at(loop->current).pose.translation() - expected.translation()).norm(), 0.05);
+  // The chain is corrected in proportion: the middle keyframe's error shrinks too.
+  const std::uint32_t mid = (loop->candidate + loop->current) / 2;
+  const double mid_err = (store.at(mid).pose.translation() - truths[mid].translation()).norm();
+  EXPECT_LT(mid_err, 0.6);
+}
+
+TEST(MappingLoopClosure, NoFalseLoopOnAFirstVisit) {
+  const auto scene = test::make_city_block(22);
+  LoopClosureParams lp;
+  lp.enabled = true;
+  lp.min_age = 5.0;
+  lp.min_travel = 10.0;
+  lp.search_radius = 3.0;
+  KeyframeStore store(400, 150, 800);
+  LoopCloser closer(lp);
+  std::vector<Eigen::Vector3f> edges, planes;
+  for (int k = 0; k < 60; ++k) {  // a straight street: never back at an old place
+    const Eigen::Isometry3d truth = make_pose(-30.0 + k, -12.5, 1.0, 0.0);
+    test::observe(scene, truth, 30.F, 0.01F, static_cast<unsigned>(k), edges, planes);
+    store.add(k * 500'000'000LL, truth, edges, planes);
+    EXPECT_FALSE(closer.try_close(store).has_value()) << k;
+  }
 }
 
 TEST(MappingPcd, WritesBinaryPcdWithAllPoints) {

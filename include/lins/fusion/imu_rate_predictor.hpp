@@ -16,14 +16,14 @@
 namespace lins::fusion {
 
 struct PredictorParams {
-  std::uint32_t ring_capacity = 2048;    ///< IMU samples kept (>= the update delay x IMU rate)
-  double blend_time_constant = 0.2;      ///< s: how fast a correction offset decays
-  double max_correction_speed = 0.5;     ///< m/s: bound on the offset's change per second
-  double max_correction_rate = 0.2;      ///< rad/s: bound on the rotation offset's change per second
-  double snap_distance = 3.0;            ///< m: a larger correction (or a reset) is applied at once
-  double imu_only_after = 0.5;           ///< s without an estimate before the status says IMU-only
-  double position_random_walk = 0.05;    ///< m^2/s added to the position variance while predicting
-  double attitude_random_walk = 1e-4;    ///< rad^2/s added to the attitude variance while predicting
+  std::uint32_t ring_capacity = 2048;  ///< IMU samples kept (>= the update delay x IMU rate)
+  double blend_time_constant = 0.2;    ///< s: how fast a correction offset decays
+  double max_correction_speed = 0.5;   ///< m/s: bound on the offset's change per second
+  double max_correction_rate = 0.2;    ///< rad/s: bound on the rotation offset's change per second
+  double snap_distance = 3.0;          ///< m: a larger correction (or a reset) is applied at once
+  double imu_only_after = 0.5;         ///< s without an estimate before the status says IMU-only
+  double position_random_walk = 0.05;  ///< m^2/s added to the position variance while predicting
+  double attitude_random_walk = 1e-4;  ///< rad^2/s added to the attitude variance while predicting
 };
 
 struct PublishedPose {
@@ -52,7 +52,9 @@ class ImuRatePredictor {
   [[nodiscard]] std::uint64_t estimates_too_old() const noexcept { return too_old_; }
 
  private:
-  [[nodiscard]] const ImuSample& at(std::uint32_t i) const { return ring_[(head_ + i) % ring_.size()]; }
+  [[nodiscard]] const ImuSample& at(std::uint32_t i) const {
+    return ring_[(head_ + i) % ring_.size()];
+  }
   void push(const ImuSample& s);
   void blend_step(double dt);
   [[nodiscard]] PublishedPose make_output(const ImuSample& s) const;
@@ -62,8 +64,8 @@ class ImuRatePredictor {
   std::uint32_t head_ = 0;
   std::uint32_t size_ = 0;
   bool have_estimate_ = false;
-  NavState current_;                 ///< newest estimate propagated to the newest IMU sample
-  Eigen::Vector3d offset_p_ = Eigen::Vector3d::Zero();  ///< published p = current p + offset_p
+  NavState current_;  ///< newest estimate propagated to the newest IMU sample
+  Eigen::Vector3d offset_p_ = Eigen::Vector3d::Zero();    ///< published p = current p + offset_p
   Eigen::Vector3d offset_rot_ = Eigen::Vector3d::Zero();  ///< published R = exp(offset_rot) R
   Eigen::Vector3d offset_velocity_ = Eigen::Vector3d::Zero();  ///< d(offset_p)/dt, last step
   Eigen::Matrix<double, 6, 6> covariance_ = Eigen::Matrix<double, 6, 6>::Zero();

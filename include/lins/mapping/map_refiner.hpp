@@ -5,9 +5,12 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <filesystem>
 #include <span>
 
 #include "lins/common/time.hpp"
+#include "lins/mapping/keyframe_store.hpp"
+#include "lins/mapping/loop_closer.hpp"
 #include "lins/mapping/scan_to_map.hpp"
 #include "lins/mapping/voxel_map.hpp"
 
@@ -16,18 +19,23 @@ namespace lins::mapping {
 struct MapRefinerParams {
   VoxelMapParams edge_map{1.0F, 0.3F, 60'000};
   VoxelMapParams plane_map{1.0F, 0.3F, 150'000};
-  VoxelMapParams global_map{0.5F, 0.25F, 400'000};  ///< what map.pcd holds (bounded)
   ScanToMapParams matcher{};
-  float local_radius = 80.0F;          ///< m: local map voxels beyond this are evicted
-  double keyframe_distance = 1.0;      ///< m travelled before features are added again
-  double keyframe_angle = 0.15;        ///< rad turned before features are added again
-  std::uint32_t evict_every = 10;      ///< scans between eviction passes
+  LoopClosureParams loop{};
+  std::uint32_t keyframe_capacity =
+      3000;  ///< keyframes kept (oldest overwritten); map.pcd holds them
+  std::uint32_t keyframe_max_edges = 150;
+  std::uint32_t keyframe_max_planes = 800;
+  std::uint32_t rebuild_keyframes = 60;  ///< recent keyframes re-inserted after a loop correction
+  float local_radius = 80.0F;            ///< m: local map voxels beyond this are evicted
+  double keyframe_distance = 1.0;        ///< m travelled before features are added again
+  double keyframe_angle = 0.15;          ///< rad turned before features are added again
+  std::uint32_t evict_every = 10;        ///< scans between eviction passes
 };
 
 struct MappingInput {
   TimeNs time = 0;
   Eigen::Isometry3d odometry_pose = Eigen::Isometry3d::Identity();  ///< PO: body in world
-  std::span<const Eigen::Vector3f> edges_body;   ///< deskewed, IMU body frame at `time`
+  std::span<const Eigen::Vector3f> edges_body;  ///< deskewed, IMU body frame at `time`
   std::span<const Eigen::Vector3f> planes_body;
 };
 
@@ -35,8 +43,9 @@ struct MappingOutput {
   TimeNs time = 0;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();        ///< MRO: body in world
   Eigen::Isometry3d correction = Eigen::Isometry3d::Identity();  ///< pose * odometry_pose^-1
-  bool refined = false;       ///< false: the odometry pose was propagated by the last correction
+  bool refined = false;  ///< false: the odometry pose was propagated by the last correction
   bool keyframe = false;
+  bool loop_closed = false;  ///< a loop closure corrected the map and this pose
   std::uint8_t degenerate_mask = 0;
   int iterations = 0;
   int edge_matches = 0;
@@ -50,20 +59,28 @@ class MapRefiner {
 
   MappingOutput process(const MappingInput& in);
 
-  [[nodiscard]] const VoxelMap& global_map() const noexcept { return global_; }
+  /// Writes every stored keyframe's features as one binary PCD in the world frame, downsampled
+  /// to `voxel` m. Allocates (not for the hot path). Returns the number of points written.
+  std::uint64_t save_map(const std::filesystem::path& path, float voxel = 0.2F) const;
+
   [[nodiscard]] const VoxelMap& edge_map() const noexcept { return edges_; }
   [[nodiscard]] const VoxelMap& plane_map() const noexcept { return planes_; }
   [[nodiscard]] std::uint64_t keyframes() const noexcept { return keyframes_; }
+  [[nodiscard]] const KeyframeStore& keyframe_store() const noexcept { return store_; }
+  [[nodiscard]] std::uint64_t loop_closures() const noexcept { return loops_.closures(); }
 
  private:
-  void insert_features(const Eigen::Isometry3d& pose, const MappingInput& in);
+  void insert_features(const Eigen::Isometry3d& pose, std::span<const Eigen::Vector3f> edges,
+                       std::span<const Eigen::Vector3f> planes);
+  void rebuild_local_map();
   [[nodiscard]] bool is_keyframe(const Eigen::Isometry3d& pose) const;
 
   MapRefinerParams params_;
   ScanToMapMatcher matcher_;
   VoxelMap edges_;
   VoxelMap planes_;
-  VoxelMap global_;
+  KeyframeStore store_;
+  LoopCloser loops_;
   Eigen::Isometry3d correction_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d last_keyframe_ = Eigen::Isometry3d::Identity();
   std::uint64_t scans_ = 0;

@@ -1,4 +1,5 @@
-// Writes a point cloud as binary PCD v0.7 (FIELDS x y z, float32), readable by PCL and CloudCompare.
+// Writes a point cloud as binary PCD v0.7 (FIELDS x y z, float32), readable by PCL and
+// CloudCompare.
 #pragma once
 
 #include <filesystem>

@@ -11,8 +11,8 @@
 namespace lins::mapping {
 
 struct VoxelMapParams {
-  float voxel_size = 1.0F;          ///< m, edge of a cubic voxel
-  float min_point_spacing = 0.2F;   ///< m, a new point closer than this to a stored one is not added
+  float voxel_size = 1.0F;         ///< m, edge of a cubic voxel
+  float min_point_spacing = 0.2F;  ///< m, a new point closer than this to a stored one is not added
   std::uint32_t max_voxels = 200'000;  ///< voxels the pool holds
 };
 
@@ -38,7 +38,11 @@ class VoxelMap {
   /// searching the 2x2x2 voxels nearest to q (covers at least half a voxel in every direction).
   void nearest(const Eigen::Vector3f& q, int k, float max_dist, Neighbours& out) const;
 
-  /// Removes every voxel whose centre is farther than `radius` from `centre` (horizontal + vertical).
+  /// Removes every point (keeps the allocated capacity).
+  void clear();
+
+  /// Removes every voxel whose centre is farther than `radius` from `centre` (horizontal +
+  /// vertical).
   std::uint32_t evict_outside(const Eigen::Vector3f& centre, float radius);
 
   [[nodiscard]] std::uint32_t voxel_count() const noexcept { return used_voxels_; }
@@ -72,7 +76,8 @@ class VoxelMap {
   [[nodiscard]] std::uint32_t slot_of(const Key& k) const noexcept;
   [[nodiscard]] std::uint32_t find(const Key& k) const noexcept;  ///< voxel index or kEmpty
   void erase_slot(std::uint32_t slot);
-  void scan_voxel(std::uint32_t v, const Eigen::Vector3f& q, int k, float max_sq, Neighbours& out) const;
+  void scan_voxel(std::uint32_t v, const Eigen::Vector3f& q, int k, float max_sq,
+                  Neighbours& out) const;
 
   VoxelMapParams params_;
   float inv_size_;
