@@ -37,6 +37,14 @@ elseif(LINS_SANITIZE STREQUAL "thread")
 elseif(NOT LINS_SANITIZE STREQUAL "")
   message(FATAL_ERROR "LINS_SANITIZE must be '', 'address' or 'thread'")
 endif()
+if(LINS_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "LINS_BUILD_FUZZERS needs clang (CC=clang CXX=clang++)")
+  endif()
+  # Instrument every library for coverage so libFuzzer sees the decoders' branches.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Project-code defaults: C++20, warnings (as errors), include roots.
 add_library(lins_options INTERFACE)

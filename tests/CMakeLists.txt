@@ -1,25 +1,27 @@
 # Tests (GoogleTest via ctest), benchmarks (Google Benchmark) and fuzzers (libFuzzer).
 include(GoogleTest)
 
-if(LINS_BUILD_TESTS OR LINS_BUILD_BENCHMARKS)
-  # Test support: shared-data lookup and a global allocation counter.
-  add_library(lins_test_support STATIC support/shared_data.cpp)
-  target_link_libraries(lins_test_support PUBLIC lins_options)
-  target_compile_definitions(lins_test_support PUBLIC LINS_SHARED_DIR="${LINS_SHARED_DIR}")
-  # Replaces global operator new/delete; link it only into programs that count allocations.
-  add_library(lins_alloc_counter OBJECT support/alloc_counter.cpp)
-  target_link_libraries(lins_alloc_counter PUBLIC lins_options)
-endif()
+# Test support: shared-data lookup and a global allocation counter.
+add_library(lins_test_support STATIC EXCLUDE_FROM_ALL support/shared_data.cpp)
+target_link_libraries(lins_test_support PUBLIC lins_options)
+target_compile_definitions(lins_test_support PUBLIC LINS_SHARED_DIR="${LINS_SHARED_DIR}")
+# Replaces global operator new/delete; link it only into programs that count allocations.
+add_library(lins_alloc_counter OBJECT EXCLUDE_FROM_ALL support/alloc_counter.cpp)
+target_link_libraries(lins_alloc_counter PUBLIC lins_options)
 
 # lins_add_gtest(NAME SOURCES... LIBS ...): one test binary, each TEST registered with ctest.
 function(lins_add_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   if(NOT LINS_BUILD_TESTS)
+    # Keep the target defined (so module CMakeLists can configure it) but never build or run it.
+    add_executable(${name} EXCLUDE_FROM_ALL ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} lins_test_support GTest::gtest GTest::gtest_main)
     return()
   endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} lins_test_support GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+  # ctest names are "<binary>.<Suite>.<Test>", so `ctest -R velodyne` selects a module.
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 TEST_PREFIX "${name}."
                        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
 
@@ -28,8 +30,10 @@ function(lins_add_benchmark name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   if(LINS_BUILD_BENCHMARKS)
     add_executable(${name} ${ARG_SOURCES})
-    target_link_libraries(${name} PRIVATE ${ARG_LIBS} lins_test_support benchmark::benchmark)
+  else()
+    add_executable(${name} EXCLUDE_FROM_ALL ${ARG_SOURCES})
   endif()
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} lins_test_support benchmark::benchmark)
 endfunction()
 
 # lins_add_fuzzer(NAME SOURCE LIBS ...): a libFuzzer target (clang only).
@@ -37,17 +41,15 @@ function(lins_add_fuzzer name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   if(LINS_BUILD_FUZZERS)
     add_executable(${name} ${ARG_SOURCES})
-    target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+    # All project code is already compiled with -fsanitize=fuzzer-no-link (root CMakeLists).
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
     target_link_libraries(${name} PRIVATE ${ARG_LIBS})
     set_property(GLOBAL APPEND PROPERTY LINS_FUZZERS ${name})
   endif()
 endfunction()
 
-if(LINS_BUILD_TESTS OR LINS_BUILD_BENCHMARKS)
-  find_package(GTest REQUIRED)
-  find_package(benchmark REQUIRED)
-endif()
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
 
 # LINS_TEST_MODULES (optional, ;-list of tests/ subfolders) restricts which suites are configured.
 set(LINS_TEST_MODULES "" CACHE STRING "Only these tests/ subfolders (empty = all)")

@@ -4,5 +4,6 @@ add_library(lins_robosense STATIC
   rs16_difop.cpp
   rs16_calibration.cpp
   rs16_decoder.cpp
-  rs16_encoder.cpp)
+  rs16_encoder.cpp
+  rs16_driver.cpp)
 target_link_libraries(lins_robosense PUBLIC lins_common)

@@ -145,7 +145,10 @@ void reset_output(PacketPoints& out, const Rs16Calibration& cal, const Rs16Decod
                   TimeNs stamp) noexcept {
   out.model = LidarModel::kRs16;
   out.return_mode = cal.return_mode();
-  out.stamp = LidarStamp{LidarStamp::Kind::kUtcNs, 0, stamp};
+  // us_past_hour is filled too (exact, from the same stamp) for consumers keyed on it.
+  const TimeNs in_hour = ((stamp % kNsPerHour) + kNsPerHour) % kNsPerHour;
+  out.stamp =
+      LidarStamp{LidarStamp::Kind::kUtcNs, static_cast<std::uint32_t>(in_hour / kNsPerUs), stamp};
   out.first_azimuth_cdeg = 0;
   out.last_azimuth_cdeg = 0;
   out.count = 0;

@@ -74,7 +74,8 @@ Expected<TimeNs, Rs16Error> rs16_calendar_to_utc_ns(const Rs16CalendarTime& t) n
     return Unexpected{Rs16Error::kCorruptTimestamp};
   }
   const std::int64_t days = days_from_civil(t.year, t.month, t.day);
-  const std::int64_t seconds = days * 86'400 + t.hour * 3'600 + t.minute * 60 + t.second;
+  const std::int64_t seconds = days * 86'400 + std::int64_t{t.hour} * 3'600 +
+                               std::int64_t{t.minute} * 60 + std::int64_t{t.second};
   return seconds * kNsPerSec + t.millisecond * kNsPerMs + t.microsecond * kNsPerUs;
 }
 

@@ -71,9 +71,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   (void)lins::decode_rs16_difop(rest);
 
-  // Input overlaid after the magic of a valid MSOP: reaches the timestamp and block decoding.
+  // Input overlaid on a valid MSOP after the magic (selector bit 5) or after the timestamp, so
+  // both the timestamp checks and the block decoding are reached.
   auto msop = lins::encode_rs16_msop(lins::Rs16MsopSpec{});
-  std::copy_n(rest.begin(), std::min(rest.size(), msop.size() - 8), msop.begin() + 8);
+  const std::size_t from = (data[0] & 0x20U) != 0 ? 8 : lins::rs16::kMsopTimestamp + 10;
+  std::copy_n(rest.begin(), std::min(rest.size(), msop.size() - from),
+              msop.begin() + static_cast<std::ptrdiff_t>(from));
   if (lins::decode_rs16_msop(msop, cal, opt, out).has_value()) {
     check_points(out);
   }

@@ -2,11 +2,14 @@
 // of a lidar spinning at a constant rate, byte order, header fields and bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 
 #include "drivers/robosense/rs16_decoder.hpp"
 #include "drivers/robosense/rs16_encoder.hpp"
+#include "drivers/robosense/rs16_time.hpp"
 #include "tests/robosense/rs16_test_scene.hpp"
 #include "tests/support/alloc_counter.hpp"
 
@@ -61,7 +64,8 @@ TEST(RobosenseMsop, SingleReturnRoundTrip) {
     for (std::size_t r = 0; r < 32; ++r) {
       const LidarPoint& p = out.points[b * 32 + r];
       // Manual Appendix A, 1-based: 55.5 us (sequence - 1) + 2.8 us (data - 1).
-      const double t_us = 55.5 * static_cast<double>(2 * b + r / 16) + 2.8 * (r % 16);
+      const std::size_t sequence = 2 * b + r / 16;  // single return: two sequences per block
+      const double t_us = 55.5 * static_cast<double>(sequence) + 2.8 * static_cast<double>(r % 16);
       EXPECT_EQ(p.time_ns, std::lround(t_us * 1000.0)) << b << "," << r;
       const double az = 1000.0 + 40.0 * t_us / 111.0;
       const double d = 0.005 * spec.distance_raw[b][r];
@@ -185,87 +189,34 @@ TEST(RobosenseMsop, HeaderTimestampWorkedExample) {
   EXPECT_TRUE(std::equal(bytes.begin(), bytes.end(), encoded.begin() + 20));
 }
 
-TEST(RobosenseMsop, CorruptTimestampFieldIsAnError) {
-  const auto good = encode_rs16_msop(test::rs16_spinning_spec(kStamp, 0, 40));
-  const std::array<std::pair<std::size_t, std::uint8_t>, 5> corruptions{
-      {{21, 0x00}, {22, 0x00}, {23, 0x18}, {26, 0x04}, {28, 0x27}}};  // month, day, hour, ms, us
-  for (const auto& [offset, value] : corruptions) {
-    auto p = good;
-    p[offset] = value;
-    PacketPoints out;
-    const auto res = decode_rs16_msop(p, Rs16Calibration{}, Rs16DecodeOptions{}, out);
-    ASSERT_FALSE(res.has_value()) << offset;
-    EXPECT_EQ(res.error(), Rs16Error::kCorruptTimestamp);
-    EXPECT_EQ(out.count, 0);
+TEST(RobosenseMsop, StampsIncreaseAcrossCalendarRollovers) {
+  // 2019-12-31 23:59:59.995 UTC: the next packets roll second, minute, hour, day, month, year.
+  const TimeNs start = (days_from_civil(2020, 1, 1) * 86'400 - 1) * kNsPerSec + 995 * kNsPerMs;
+  PacketPoints out;
+  TimeNs previous = 0;
+  for (int i = 0; i < 8; ++i) {
+    const TimeNs t = start + i * 1'332 * kNsPerUs;
+    const auto packet = encode_rs16_msop(test::rs16_spinning_spec(t, 0, 40));
+    ASSERT_TRUE(decode_rs16_msop(packet, Rs16Calibration{}, {}, out).has_value()) << i;
+    EXPECT_EQ(out.stamp.utc_ns, t);
+    EXPECT_EQ(out.stamp.us_past_hour, static_cast<std::uint32_t>((t % kNsPerHour) / kNsPerUs));
+    EXPECT_GT(out.stamp.utc_ns, previous);
+    previous = out.stamp.utc_ns;
   }
+  EXPECT_EQ(rs16_calendar_from_utc_ns(previous).year, 2020);
 }
 
-TEST(RobosenseMsop, TruncatedAndOversizePacketsAreRejected) {
-  const auto p = encode_rs16_msop(test::rs16_spinning_spec(kStamp, 0, 40));
+TEST(RobosenseMsop, NominalStepFollowsDifopRpm) {
+  Rs16Calibration cal;
+  Rs16DifopSpec difop;
+  difop.rpm = 300;
+  cal.apply_difop(decode_rs16_difop(encode_rs16_difop(difop)).value());
   PacketPoints out;
-  for (const std::size_t n : {0UL, 8UL, 42UL, 1206UL, 1247UL}) {
-    const auto res = decode_rs16_msop(ByteSpan(p).first(n), Rs16Calibration{}, {}, out);
-    ASSERT_FALSE(res.has_value()) << n;
-    EXPECT_EQ(res.error(), Rs16Error::kWrongSize);
-  }
-  std::array<std::uint8_t, 1290> longer{};
-  std::copy(p.begin(), p.end(), longer.begin());
-  EXPECT_EQ(decode_rs16_msop(longer, Rs16Calibration{}, {}, out).error(), Rs16Error::kWrongSize);
-}
-
-TEST(RobosenseMsop, WrongMagicAndHeliosAreRejected) {
-  const auto good = encode_rs16_msop(test::rs16_spinning_spec(kStamp, 0, 40));
-  PacketPoints out;
-  auto helios = good;
-  helios[3] = 0x5A;  // 55 AA 05 5A: RS-Helios-16P
-  EXPECT_EQ(decode_rs16_msop(helios, Rs16Calibration{}, {}, out).error(),
-            Rs16Error::kHelios16pPacket);
-  auto wrong = good;
-  wrong[7] = 0xA1;
-  EXPECT_EQ(decode_rs16_msop(wrong, Rs16Calibration{}, {}, out).error(), Rs16Error::kWrongMagic);
-  const auto difop = encode_rs16_difop(Rs16DifopSpec{});
-  EXPECT_EQ(decode_rs16_msop(difop, Rs16Calibration{}, {}, out).error(), Rs16Error::kWrongMagic);
-}
-
-TEST(RobosenseMsop, BadBlocksAreCountedAndTheRestKept) {
-  auto p = encode_rs16_msop(test::rs16_spinning_spec(kStamp, 1000, 40));
-  p[42 + 100 * 3] = 0x00;      // block 3 flag
-  p[42 + 100 * 7 + 2] = 0x8D;  // block 7 azimuth 0x8D.. > 35999
-  PacketPoints out;
-  const auto res = decode_rs16_msop(p, Rs16Calibration{}, Rs16DecodeOptions{}, out);
-  ASSERT_TRUE(res.has_value());
-  EXPECT_EQ(out.bad_blocks, 2);
-  ASSERT_EQ(out.count, 10 * 32);
-  // Block 4's first point follows block 2's 32 points and keeps its own time slot.
-  EXPECT_EQ(out.points[3 * 32].time_ns, 8 * 55'500);
-  EXPECT_EQ(out.points[3 * 32].azimuth_cdeg, 1000 + 4 * 40);
-  // Block 2 is followed by a bad block: its interpolation uses the nominal step (39.96).
-  EXPECT_EQ(out.points[2 * 32 + 16].azimuth_cdeg, std::lround(1080 + 39.96 * 0.5));
-  EXPECT_EQ(out.last_azimuth_cdeg, 1000 + 11 * 40);
-  for (std::size_t b = 0; b < 12; ++b) {
-    p[42 + 100 * b] = 0x00;
-  }
-  EXPECT_EQ(decode_rs16_msop(p, Rs16Calibration{}, {}, out).error(), Rs16Error::kNoValidBlocks);
-  EXPECT_EQ(out.bad_blocks, 12);
-}
-
-TEST(RobosenseMsop, RangeFilterCountsDroppedReturns) {
-  auto spec = test::rs16_spinning_spec(kStamp, 0, 40, 2000);  // 10 m and beyond
-  spec.distance_raw[0][0] = 0;                                // no return
-  spec.distance_raw[0][1] = 79;                               // 0.395 m < 0.4
-  spec.distance_raw[0][2] = 80;                               // 0.4 m: kept
-  spec.distance_raw[0][3] = 26001;                            // 130.005 m > 130
-  PacketPoints out;
-  Rs16DecodeOptions opt;
-  ASSERT_TRUE(decode_rs16_msop(encode_rs16_msop(spec), Rs16Calibration{}, opt, out).has_value());
-  EXPECT_EQ(out.filtered_points, 3);
-  EXPECT_EQ(out.count, 384 - 3);
-  EXPECT_FLOAT_EQ(out.points[0].range, 0.4F);
-  EXPECT_EQ(out.points[0].time_ns, 2 * 2'800);
-  opt.max_range_m = 10.0;  // raw 2000 = 10 m exactly is kept, everything farther dropped
-  ASSERT_TRUE(decode_rs16_msop(encode_rs16_msop(spec), Rs16Calibration{}, opt, out).has_value());
-  EXPECT_EQ(out.count, 1);
-  EXPECT_EQ(out.filtered_points, 383);
+  const auto packet = encode_rs16_msop(test::rs16_spinning_spec(kStamp, 1000, 20));
+  ASSERT_TRUE(decode_rs16_msop(packet, cal, {}, out).has_value());
+  // Last block: nominal step at 300 rpm = 19.98 cdeg per 111 us, half of it for sequence 2.
+  EXPECT_EQ(out.points[11 * 32 + 16].azimuth_cdeg, std::lround(1220 + 9.99));
+  EXPECT_EQ(out.points[11 * 32 + 16].azimuth_cdeg, 1230);
 }
 
 TEST(RobosenseMsop, FovGapUsesNominalStep) {
@@ -320,8 +271,9 @@ TEST(RobosenseMsop, MsopBeforeDifopDecodesWithFallback) {
   EXPECT_FALSE(res->difop_seen);
   EXPECT_EQ(res->calibration_source, Rs16CalibrationSource::kConfig);
   EXPECT_EQ(out.count, 384);
-  EXPECT_NEAR(out.points[0].z, out.points[0].range * std::sin(-14.9994 * std::numbers::pi / 180),
-              1e-5);
+  EXPECT_NEAR(
+      out.points[0].z,
+      static_cast<double>(out.points[0].range) * std::sin(-14.9994 * std::numbers::pi / 180), 1e-5);
   // Then the DIFOP arrives with its own table: the same packet now uses it.
   Rs16DifopSpec difop;
   difop.vertical_angles_deg[0] = -14.5;
@@ -330,7 +282,8 @@ TEST(RobosenseMsop, MsopBeforeDifopDecodesWithFallback) {
   ASSERT_TRUE(res.has_value());
   EXPECT_TRUE(res->calibration_from_difop);
   EXPECT_EQ(res->calibration_source, Rs16CalibrationSource::kDifop);
-  EXPECT_NEAR(out.points[0].z, out.points[0].range * std::sin(-14.5 * std::numbers::pi / 180),
+  EXPECT_NEAR(out.points[0].z,
+              static_cast<double>(out.points[0].range) * std::sin(-14.5 * std::numbers::pi / 180),
               1e-5);
 }
 

@@ -72,7 +72,10 @@ TEST(RobosenseTime, RoundTripAcrossLeapDaysAndCenturies) {
     const Rs16CalendarTime next = rs16_calendar_from_utc_ns(ns.value() + kNsPerUs);
     EXPECT_EQ(next.hour, 0);
     EXPECT_EQ(next.millisecond, 0);
-    EXPECT_EQ(next.day, 1);
+    const bool month_end = d[2] == days_in_month(d[0], d[1]);
+    EXPECT_EQ(next.day, month_end ? 1U : d[2] + 1);
+    EXPECT_EQ(next.month, month_end ? (d[1] % 12 + 1) : d[1]);
+    EXPECT_EQ(next.year, month_end && d[1] == 12 ? d[0] + 1 : d[0]);
   }
 }
 
