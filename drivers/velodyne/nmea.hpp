@@ -12,7 +12,7 @@
 namespace lins {
 
 enum class NmeaStatus : std::uint8_t {
-  kAbsent,           ///< no sentence (empty field): normal without a GPS receiver
+  kAbsent,  ///< no sentence (empty field): normal without a GPS receiver
   kOk,
   kBadChecksum,      ///< checksum present but wrong
   kMissingChecksum,  ///< no "*hh" suffix

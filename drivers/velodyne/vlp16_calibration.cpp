@@ -20,7 +20,9 @@ constexpr std::array<double, kVlp16Lasers> kHiResVerticalMm = {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
-bool is_hires(LidarModel model) noexcept { return model == LidarModel::kVlp16HiRes; }
+bool is_hires(LidarModel model) noexcept {
+  return model == LidarModel::kVlp16HiRes;
+}
 
 }  // namespace
 

@@ -15,7 +15,7 @@ namespace lins {
 
 struct Vlp16LaserCalibration {
   double elevation_rad = 0.0;      ///< vertical angle, positive up
-  double vertical_offset_m = 0.0;  ///< added to z after the spherical conversion (manual §9.x)
+  double vertical_offset_m = 0.0;  ///< added to z after the spherical conversion (manual 9.x)
   std::uint8_t ring = 0;           ///< rank of the elevation, 0 = lowest
 };
 

@@ -1,5 +1,6 @@
 #include "drivers/velodyne/vlp16_decoder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -18,6 +19,13 @@ constexpr std::size_t kBlocks = kVlp16Blocks;
 using BlockFlags = std::array<bool, kBlocks>;
 using Azimuths = std::array<std::uint16_t, kBlocks>;
 
+/// Raw block azimuth; exactly 36000 (sent by real sensors at the wrap: the VeloView capture has
+/// 35920, 36000, 80) is read as 0. Anything above stays invalid (>= kAzimuthLimit).
+inline std::uint16_t block_azimuth(ByteSpan packet, std::size_t block) noexcept {
+  const auto raw = load_le<std::uint16_t>(packet, L::block_offset(block) + L::kBlockAzimuthOffset);
+  return raw == L::kAzimuthLimit ? std::uint16_t{0} : raw;
+}
+
 /// sin/cos of a small angle (|x| < 0.03 rad here) by Taylor series; error < 1e-14.
 inline void small_angle_sincos(double x, double& s, double& c) noexcept {
   const double x2 = x * x;
@@ -26,8 +34,8 @@ inline void small_angle_sincos(double x, double& s, double& c) noexcept {
 }
 
 /// Azimuth step (0.01 deg) from column k to k+1, mod 36000, when both exist and it is plausible.
-std::optional<std::uint32_t> column_step(const Azimuths& az, const BlockFlags& valid,
-                                         std::size_t k, std::size_t n) noexcept {
+std::optional<std::uint32_t> column_step(const Azimuths& az, const BlockFlags& valid, std::size_t k,
+                                         std::size_t n) noexcept {
   if (k + 1 >= n || !valid[k] || !valid[k + 1]) {
     return std::nullopt;
   }
@@ -79,6 +87,19 @@ bool looks_dual(const Azimuths& az, const BlockFlags& valid) noexcept {
     }
   }
   return pairs > 0;
+}
+
+/// A range bound in raw 2 mm units, inclusive; the float option is rounded to the nearest
+/// 0.001 raw unit first so that e.g. 0.4F keeps a 0.400 m return.
+std::uint32_t range_to_raw(float metres, bool lower) noexcept {
+  if (!(metres > 0.F)) {
+    return 0U;  // a non-positive upper bound drops everything (config error, visible in counts)
+  }
+  const double raw = std::round(static_cast<double>(metres) / L::kDistanceUnitM * 1000.0) / 1000.0;
+  if (raw >= 65535.0) {
+    return 65535U;
+  }
+  return static_cast<std::uint32_t>(lower ? std::ceil(raw) : std::floor(raw));
 }
 
 }  // namespace
@@ -142,8 +163,8 @@ Vlp16Decoder::Vlp16Decoder(const Vlp16DecoderOptions& options)
 Vlp16Decoder::Vlp16Decoder(const Vlp16DecoderOptions& options, const Vlp16Calibration& calibration)
     : options_(options),
       calibration_(calibration),
-      min_range_m_(options.min_range_m),
-      max_range_m_(options.max_range_m) {
+      min_raw_(range_to_raw(options.min_range_m, true)),
+      max_raw_(range_to_raw(options.max_range_m, false)) {
   for (std::size_t id = 0; id < kVlp16Lasers; ++id) {
     const auto& laser = calibration_.lasers[id];
     lasers_[id] = {std::cos(laser.elevation_rad), std::sin(laser.elevation_rad),
@@ -151,8 +172,49 @@ Vlp16Decoder::Vlp16Decoder(const Vlp16DecoderOptions& options, const Vlp16Calibr
   }
 }
 
+/// Flags and azimuths of the 12 blocks, read once.
+struct Vlp16Decoder::BlockTable {
+  BlockFlags valid{};
+  Azimuths azimuth{};
+  std::uint16_t bad = 0;
+
+  explicit BlockTable(ByteSpan packet) noexcept {
+    for (std::size_t b = 0; b < kBlocks; ++b) {
+      azimuth[b] = block_azimuth(packet, b);
+      const auto flag = load_le<std::uint16_t>(packet, L::block_offset(b) + L::kBlockFlagOffset);
+      valid[b] = flag == L::kBlockFlag && azimuth[b] < L::kAzimuthLimit;
+      bad = static_cast<std::uint16_t>(bad + (valid[b] ? 0 : 1));
+    }
+  }
+};
+
+namespace {
+
+/// Factory bytes -> info (product checks against the configured model) and the return mode.
+ReturnMode classify_packet(ByteSpan packet, LidarModel configured, const Azimuths& az,
+                           const BlockFlags& valid, Vlp16PacketInfo& info) noexcept {
+  info.return_mode_byte = packet[L::kReturnModeOffset];
+  info.product_id = packet[L::kProductIdOffset];
+  const auto named = vlp16_model_from_product_id(info.product_id);
+  info.legacy_product_id = info.product_id == L::kProductHdl32OrEarlyVlp16;
+  info.product_mismatch = !named || (!info.legacy_product_id && *named != configured);
+  switch (info.return_mode_byte) {
+    case L::kReturnStrongest:
+      return ReturnMode::kStrongest;
+    case L::kReturnLast:
+      return ReturnMode::kLast;
+    case L::kReturnDual:
+      return ReturnMode::kDual;
+    default:
+      info.return_mode_inferred = true;
+      return looks_dual(az, valid) ? ReturnMode::kDual : ReturnMode::kUnknown;
+  }
+}
+
+}  // namespace
+
 Expected<Vlp16PacketInfo, Vlp16Error> Vlp16Decoder::decode(ByteSpan packet,
-                                                          PacketPoints& out) const noexcept {
+                                                           PacketPoints& out) const noexcept {
   if (packet.size() != L::kDataPacketSize) {
     return Unexpected{Vlp16Error::kWrongSize};
   }
@@ -160,84 +222,42 @@ Expected<Vlp16PacketInfo, Vlp16Error> Vlp16Decoder::decode(ByteSpan packet,
   if (stamp >= L::kMicrosPerHour) {
     return Unexpected{Vlp16Error::kTimestampOutOfRange};
   }
-  BlockFlags valid{};
-  Azimuths az{};
-  std::uint16_t bad = 0;
-  for (std::size_t b = 0; b < kBlocks; ++b) {
-    az[b] = load_le<std::uint16_t>(packet, L::block_offset(b) + L::kBlockAzimuthOffset);
-    valid[b] = load_le<std::uint16_t>(packet, L::block_offset(b) + L::kBlockFlagOffset) ==
-                   L::kBlockFlag &&
-               az[b] < L::kAzimuthLimit;
-    bad = static_cast<std::uint16_t>(bad + (valid[b] ? 0 : 1));
-  }
-  if (bad == kBlocks) {
+  const BlockTable blocks(packet);
+  if (blocks.bad == kBlocks) {
     return Unexpected{Vlp16Error::kNoValidBlocks};
   }
-
   Vlp16PacketInfo info;
-  info.return_mode_byte = packet[L::kReturnModeOffset];
-  info.product_id = packet[L::kProductIdOffset];
-  const auto named = vlp16_model_from_product_id(info.product_id);
-  info.legacy_product_id = info.product_id == L::kProductHdl32OrEarlyVlp16;
-  info.product_mismatch = !named || (!info.legacy_product_id && *named != options_.model);
-
-  ReturnMode mode = ReturnMode::kUnknown;
-  std::uint8_t single_flags = kReturnStrongest;
-  switch (info.return_mode_byte) {
-    case L::kReturnStrongest:
-      mode = ReturnMode::kStrongest;
-      break;
-    case L::kReturnLast:
-      mode = ReturnMode::kLast;
-      single_flags = kReturnLast;
-      break;
-    case L::kReturnDual:
-      mode = ReturnMode::kDual;
-      break;
-    default:
-      info.return_mode_inferred = true;
-      mode = looks_dual(az, valid) ? ReturnMode::kDual : ReturnMode::kUnknown;
-      break;
-  }
-
+  const ReturnMode mode =
+      classify_packet(packet, options_.model, blocks.azimuth, blocks.valid, info);
   out.model = options_.model;
   out.return_mode = mode;
   out.stamp = LidarStamp{LidarStamp::Kind::kMicrosPastHour, stamp, 0};
   out.count = 0;
-  out.bad_blocks = bad;
+  out.bad_blocks = blocks.bad;
   out.filtered_points = 0;
-  std::size_t first = 0;
-  while (!valid[first]) {
-    ++first;
-  }
-  std::size_t last = kBlocks - 1;
-  while (!valid[last]) {
-    --last;
-  }
-  out.first_azimuth_cdeg = az[first];
-  out.last_azimuth_cdeg = az[last];
+  const auto first = std::find(blocks.valid.begin(), blocks.valid.end(), true);
+  const auto last = std::find(blocks.valid.rbegin(), blocks.valid.rend(), true);
+  out.first_azimuth_cdeg = blocks.azimuth[static_cast<std::size_t>(first - blocks.valid.begin())];
+  out.last_azimuth_cdeg =
+      blocks.azimuth[kBlocks - 1 - static_cast<std::size_t>(last - blocks.valid.rbegin())];
   if (mode == ReturnMode::kDual) {
     out.duration_ns = kVlp16DualPacketPeriodNs;
-    decode_dual(packet, valid, out);
+    decode_dual(packet, blocks, out);
   } else {
     out.duration_ns = kVlp16SinglePacketPeriodNs;
-    decode_single(packet, valid, single_flags, out);
+    decode_single(packet, blocks, mode == ReturnMode::kLast ? kReturnLast : kReturnStrongest, out);
   }
   return info;
 }
 
-void Vlp16Decoder::decode_single(ByteSpan packet, const BlockFlags& valid, std::uint8_t flags,
+void Vlp16Decoder::decode_single(ByteSpan packet, const BlockTable& blocks, std::uint8_t flags,
                                  PacketPoints& out) const noexcept {
-  Azimuths az{};
+  const auto rates = column_rates(blocks.azimuth, blocks.valid, kBlocks);
   for (std::size_t b = 0; b < kBlocks; ++b) {
-    az[b] = load_le<std::uint16_t>(packet, L::block_offset(b) + L::kBlockAzimuthOffset);
-  }
-  const auto rates = column_rates(az, valid, kBlocks);
-  for (std::size_t b = 0; b < kBlocks; ++b) {
-    if (!valid[b]) {
+    if (!blocks.valid[b]) {
       continue;
     }
-    const Column column(az[b], rates[b]);
+    const Column column(blocks.azimuth[b], rates[b]);
     for (std::size_t r = 0; r < kVlp16RecordsPerBlock; ++r) {
       const std::size_t at = L::record_offset(b, r);
       emit(column, r, load_le<std::uint16_t>(packet, at), packet[at + 2],
@@ -248,14 +268,14 @@ void Vlp16Decoder::decode_single(ByteSpan packet, const BlockFlags& valid, std::
 
 // Dual return (§1.8): blocks 2k (last) and 2k+1 (strongest) are the same firings; a return
 // present in both with the same distance is emitted once, tagged with both flags.
-void Vlp16Decoder::decode_dual(ByteSpan packet, const BlockFlags& valid,
+void Vlp16Decoder::decode_dual(ByteSpan packet, const BlockTable& blocks,
                                PacketPoints& out) const noexcept {
   constexpr std::size_t kColumns = kBlocks / 2;
-  Azimuths az{};
+  const BlockFlags& valid = blocks.valid;
+  Azimuths az{};  // per column: the last-return block's azimuth, else the strongest's
   BlockFlags column_valid{};
   for (std::size_t k = 0; k < kColumns; ++k) {
-    const std::size_t source = valid[2 * k] ? 2 * k : 2 * k + 1;
-    az[k] = load_le<std::uint16_t>(packet, L::block_offset(source) + L::kBlockAzimuthOffset);
+    az[k] = blocks.azimuth[valid[2 * k] ? 2 * k : 2 * k + 1];
     column_valid[k] = valid[2 * k] || valid[2 * k + 1];
   }
   const auto rates = column_rates(az, column_valid, kColumns);
@@ -288,14 +308,14 @@ void Vlp16Decoder::decode_dual(ByteSpan packet, const BlockFlags& valid,
 
 // x = d cos(w) cos(a), y = -d cos(w) sin(a), z = d sin(w) + vo (§1.10, manual's z += vo), with
 // the azimuth a interpolated to the record's firing time (§1.7).
-bool Vlp16Decoder::emit(const Column& column, std::size_t record, std::uint16_t raw,
+void Vlp16Decoder::emit(const Column& column, std::size_t record, std::uint16_t raw,
                         std::uint8_t reflectivity, std::int32_t time_ns, std::uint8_t flags,
                         PacketPoints& out) const noexcept {
-  const double d = raw * L::kDistanceUnitM;
-  if (raw == 0 || d < min_range_m_ || d > max_range_m_) {
+  if (raw == 0 || raw < min_raw_ || raw > max_raw_) {
     ++out.filtered_points;
-    return false;
+    return;
   }
+  const double d = raw * L::kDistanceUnitM;
   const LaserTerms& laser = lasers_[record % kVlp16Lasers];
   const double advance = column.rate_cdeg * vlp16_offset_in_block_ns(record) /
                          static_cast<double>(kVlp16BlockPeriodNs);
@@ -316,7 +336,6 @@ bool Vlp16Decoder::emit(const Column& column, std::size_t record, std::uint16_t 
       static_cast<std::uint32_t>(column.azimuth_cdeg + advance + 0.5) % 36000U);
   p.ring = laser.ring;
   p.return_flags = flags;
-  return true;
 }
 
 }  // namespace lins

@@ -14,9 +14,9 @@
 namespace lins {
 
 enum class Vlp16Error : std::uint8_t {
-  kWrongSize,             ///< payload is not 1206 (data) / 512 (position) bytes
-  kTimestampOutOfRange,   ///< microseconds past the hour >= 3.6e9
-  kNoValidBlocks,         ///< every block had a bad flag or an azimuth >= 36000
+  kWrongSize,            ///< payload is not 1206 (data) / 512 (position) bytes
+  kTimestampOutOfRange,  ///< microseconds past the hour >= 3.6e9
+  kNoValidBlocks,        ///< every block had a bad flag or an azimuth > 36000
 };
 
 [[nodiscard]] const char* to_string(Vlp16Error e) noexcept;
@@ -36,13 +36,13 @@ struct Vlp16PacketInfo {
   std::uint8_t return_mode_byte = 0;
   std::uint8_t product_id = 0;
   bool return_mode_inferred = false;  ///< unknown mode byte: dual/single guessed from azimuth pairs
-  bool legacy_product_id = false;     ///< 0x21: early firmware, geometry taken from the configuration
-  bool product_mismatch = false;      ///< the byte names another (or no known) model than configured
+  bool legacy_product_id = false;  ///< 0x21: early firmware, geometry taken from the configuration
+  bool product_mismatch = false;   ///< the byte names another (or no known) model than configured
 };
 
 /// Counters a caller keeps over many decode() results (the decoder itself is stateless).
 struct Vlp16DecoderStats {
-  std::uint64_t packets = 0;          ///< decoded successfully
+  std::uint64_t packets = 0;  ///< decoded successfully
   std::uint64_t wrong_size = 0;
   std::uint64_t bad_timestamp = 0;
   std::uint64_t no_valid_blocks = 0;
@@ -83,20 +83,20 @@ class Vlp16Decoder {
     double vertical_offset_m = 0.0;
     std::uint8_t ring = 0;
   };
-  struct Column;  // one firing pair: azimuth, rate, source blocks
+  struct Column;      // one firing pair: azimuth, rate, sin/cos
+  struct BlockTable;  // flags and azimuths of the 12 blocks
 
-  void decode_single(ByteSpan packet, const std::array<bool, 12>& valid, std::uint8_t flags,
+  void decode_single(ByteSpan packet, const BlockTable& blocks, std::uint8_t flags,
                      PacketPoints& out) const noexcept;
-  void decode_dual(ByteSpan packet, const std::array<bool, 12>& valid,
-                   PacketPoints& out) const noexcept;
-  bool emit(const Column& column, std::size_t record, std::uint16_t raw, std::uint8_t reflectivity,
+  void decode_dual(ByteSpan packet, const BlockTable& blocks, PacketPoints& out) const noexcept;
+  void emit(const Column& column, std::size_t record, std::uint16_t raw, std::uint8_t reflectivity,
             std::int32_t time_ns, std::uint8_t flags, PacketPoints& out) const noexcept;
 
   Vlp16DecoderOptions options_;
   Vlp16Calibration calibration_;
   std::array<LaserTerms, kVlp16Lasers> lasers_{};
-  double min_range_m_;
-  double max_range_m_;
+  std::uint32_t min_raw_;  ///< inclusive range bounds in raw 2 mm units
+  std::uint32_t max_raw_;
 };
 
 }  // namespace lins

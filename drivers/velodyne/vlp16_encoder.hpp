@@ -13,9 +13,9 @@ namespace lins {
 
 struct Vlp16PacketSpec {
   std::uint32_t timestamp_us = 0;  ///< microseconds past the hour (offset 1200)
-  std::uint8_t return_mode = vlp16_layout::kReturnStrongest;  ///< 0x37 / 0x38 / 0x39
-  std::uint8_t product_id = vlp16_layout::kProductVlp16;      ///< 0x22 VLP-16, 0x24 Hi-Res
-  std::array<std::uint16_t, 12> azimuth_cdeg{};               ///< per block, 0.01 deg
+  std::uint8_t return_mode = vlp16_layout::kReturnStrongest;     ///< 0x37 / 0x38 / 0x39
+  std::uint8_t product_id = vlp16_layout::kProductVlp16;         ///< 0x22 VLP-16, 0x24 Hi-Res
+  std::array<std::uint16_t, 12> azimuth_cdeg{};                  ///< per block, 0.01 deg
   std::array<std::array<std::uint16_t, 32>, 12> distance_raw{};  ///< 2 mm units, 0 = no return
   std::array<std::array<std::uint8_t, 32>, 12> reflectivity{};
 };
@@ -26,8 +26,8 @@ struct Vlp16PacketSpec {
 /// A 512-byte position packet: timestamp at 198, PPS status at 202, `nmea` copied at 206
 /// (truncated to 128 bytes; "\r\n" appended when the sentence lacks it and there is room).
 [[nodiscard]] std::array<std::uint8_t, 512> encode_vlp16_position_packet(std::uint32_t timestamp_us,
-                                                                       std::uint8_t pps_status,
-                                                                       std::string_view nmea);
+                                                                         std::uint8_t pps_status,
+                                                                         std::string_view nmea);
 
 /// XOR of the characters between '$' and '*' (or the end) of an NMEA sentence.
 [[nodiscard]] std::uint8_t nmea_checksum(std::string_view sentence) noexcept;

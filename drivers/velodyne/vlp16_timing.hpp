@@ -8,11 +8,12 @@
 
 namespace lins {
 
-inline constexpr std::int32_t kVlp16FiringIntervalNs = 2'304;     ///< one laser firing, 2.304 us
-inline constexpr std::int32_t kVlp16SequencePeriodNs = 55'296;    ///< 16 firings + 18.432 us recharge
+inline constexpr std::int32_t kVlp16FiringIntervalNs = 2'304;   ///< one laser firing, 2.304 us
+inline constexpr std::int32_t kVlp16SequencePeriodNs = 55'296;  ///< 16 firings + 18.432 us recharge
 inline constexpr std::int32_t kVlp16BlockPeriodNs = 2 * kVlp16SequencePeriodNs;  ///< 110.592 us
-inline constexpr std::uint32_t kVlp16SinglePacketPeriodNs = 12U * kVlp16BlockPeriodNs;  // 1327.104 us
-inline constexpr std::uint32_t kVlp16DualPacketPeriodNs = 6U * kVlp16BlockPeriodNs;     // 663.552 us
+inline constexpr std::uint32_t kVlp16SinglePacketPeriodNs =
+    12U * kVlp16BlockPeriodNs;                                                       // 1327.104 us
+inline constexpr std::uint32_t kVlp16DualPacketPeriodNs = 6U * kVlp16BlockPeriodNs;  // 663.552 us
 inline constexpr std::size_t kVlp16Blocks = 12;
 inline constexpr std::size_t kVlp16RecordsPerBlock = 32;
 inline constexpr std::size_t kVlp16Lasers = 16;
