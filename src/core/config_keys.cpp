@@ -65,7 +65,7 @@ std::vector<ConfigKey> build_keys() {
     make_key("imu.noise.gyro_bias_walk", [](C& c) { return &c.imu.noise.gyro_bias_walk; }, above(0.0, 1.0), "rad/s^2/sqrt(Hz), gyroscope bias random walk"),
     // extrinsic.*
     make_key("extrinsic.lidar_in_imu.translation", [](C& c) { return &c.extrinsic.translation; }, range(-10.0, 10.0), "m, [x,y,z] of the lidar origin in the IMU frame"),
-    make_key("extrinsic.lidar_in_imu.quaternion", [](C& c) { return &c.extrinsic.quaternion; }, range(-1.001, 1.001), "[x,y,z,w] rotation lidar -> IMU frame (unit norm +-1e-3, normalised)", [](std::array<double, 4>& q) { return check_unit_quaternion(q); }),
+    make_key("extrinsic.lidar_in_imu.quaternion", [](C& c) { return &c.extrinsic.quaternion; }, any_value(), "[x,y,z,w] rotation lidar -> IMU frame (unit norm +-1e-3, normalised)", [](std::array<double, 4>& q) { return check_unit_quaternion(q); }),
     // output.*
     make_key("output.destination", [](C& c) { return &c.output.destination; }, any_value(), "host:port the pose datagrams are sent to", [](std::string& v) { return check_host_port(v); }),
     make_key("output.format", [](C& c) { return &c.output.format; }, one_of(kOutputFormats), "pose stream protocol: linsd | mavlink (ODOMETRY)"),

@@ -76,8 +76,7 @@ std::string section_keys(const std::string& prefix) {
   return names;
 }
 
-void apply_leaf(const ConfigKey& key, const YAML::Node& value, const Origin& where,
-                LoadState& st) {
+void apply_leaf(const ConfigKey& key, const YAML::Node& value, const Origin& where, LoadState& st) {
   if (std::string err = key.apply(key, value, st.config); !err.empty()) {
     fail(where, std::string(key.name), err);
   }
@@ -99,7 +98,9 @@ void walk_map(const YAML::Node& map, const std::string& prefix, const std::strin
       fail(key_at, name, "duplicate key");
     }
     if (const ConfigKey* key = config::find_config_key(name)) {
-      apply_leaf(*key, v, origin_of(source, v.Mark()), st);
+      // A null value ("key:") has no position of its own: point at the key.
+      const bool at_key = v.IsNull() || v.Mark().is_null();
+      apply_leaf(*key, v, at_key ? key_at : origin_of(source, v.Mark()), st);
     } else if (is_section(name)) {
       if (v.IsNull()) {
         continue;  // an empty section keeps its defaults
@@ -118,7 +119,23 @@ void walk_map(const YAML::Node& map, const std::string& prefix, const std::strin
   }
 }
 
+/// yaml-cpp parses flow collections recursively: refuse absurd nesting before it recurses.
+void check_flow_depth(std::string_view text, const std::string& source) {
+  constexpr int kMaxDepth = 32;
+  int depth = 0;
+  int line = 1;
+  for (char c : text) {
+    line += c == '\n' ? 1 : 0;
+    depth += (c == '[' || c == '{') ? 1 : 0;
+    depth -= (c == ']' || c == '}') && depth > 0 ? 1 : 0;
+    if (depth > kMaxDepth) {
+      fail(Origin{source, line, 0}, "", "nesting deeper than 32 levels");
+    }
+  }
+}
+
 void apply_document(std::string_view text, const std::string& source, LoadState& st) {
+  check_flow_depth(text, source);
   YAML::Node root;
   try {
     root = YAML::Load(std::string(text));
@@ -142,6 +159,7 @@ void apply_override(const std::string& text, LoadState& st) {
   }
   const std::string name = text.substr(0, eq);
   YAML::Node value;
+  check_flow_depth(text, source);
   try {
     value = YAML::Load(text.substr(eq + 1));
   } catch (const YAML::Exception& e) {
@@ -152,8 +170,8 @@ void apply_override(const std::string& text, LoadState& st) {
   } else if (is_section(name) && value.IsMap()) {
     walk_map(value, name, source, st);
   } else {
-    fail(Origin{source}, name, is_section(name) ? "is a section: give a mapping or a leaf key"
-                                                : "unknown key");
+    fail(Origin{source}, name,
+         is_section(name) ? "is a section: give a mapping or a leaf key" : "unknown key");
   }
 }
 
@@ -167,8 +185,8 @@ const Origin& origin(const LoadState& st, const std::string& key) {
 void check_consistency(const LoadState& st) {
   const LidarConfig& l = st.config.lidar;
   if (!(l.min_range < l.max_range)) {
-    const std::string key = st.origins.count("lidar.max_range") ? "lidar.max_range"
-                                                                : "lidar.min_range";
+    const std::string key =
+        st.origins.count("lidar.max_range") ? "lidar.max_range" : "lidar.min_range";
     fail(origin(st, key), key,
          "lidar.min_range must be below lidar.max_range (" + std::to_string(l.min_range) +
              " >= " + std::to_string(l.max_range) + ")");

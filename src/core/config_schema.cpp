@@ -28,7 +28,54 @@ std::string expected(const ConfigKey& key, const YAML::Node& node) {
 }
 
 /// Plain (unquoted) scalars only: `port: "2368"` is a string, not a number.
-bool is_plain_scalar(const YAML::Node& node) { return node.IsScalar() && node.Tag() != "!"; }
+bool is_plain_scalar(const YAML::Node& node) {
+  return node.IsScalar() && node.Tag() != "!";
+}
+
+/// Valid UTF-8 (no overlongs, surrogates or > U+10FFFF) without control characters: YAML
+/// text that the dump reproduces exactly.
+bool is_clean_utf8(const std::string& s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c < 0x80) {
+      if (c < 0x20 || c == 0x7F) {
+        return false;
+      }
+      ++i;
+      continue;
+    }
+    std::size_t extra = 0;
+    unsigned char lo = 0x80, hi = 0xBF;  // allowed range of the second byte
+    if (c >= 0xC2 && c <= 0xDF) {
+      extra = 1;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      extra = 2;
+      lo = c == 0xE0 ? 0xA0 : 0x80;
+      hi = c == 0xED ? 0x9F : 0xBF;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      extra = 3;
+      lo = c == 0xF0 ? 0x90 : 0x80;
+      hi = c == 0xF4 ? 0x8F : 0xBF;
+    } else {
+      return false;
+    }
+    if (i + extra >= s.size()) {
+      return false;
+    }
+    const auto second = static_cast<unsigned char>(s[i + 1]);
+    if (second < lo || second > hi) {
+      return false;
+    }
+    for (std::size_t k = 2; k <= extra; ++k) {
+      if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) {
+        return false;
+      }
+    }
+    i += extra + 1;
+  }
+  return true;
+}
 
 std::string format_number(double v) {
   char buf[64];
@@ -71,7 +118,7 @@ std::string parse_double(const ConfigKey& key, const YAML::Node& node, double& o
 
 }  // namespace
 
-std::string decode_value(const ConfigKey& key, const YAML::Node& node, bool& out) {
+std::string decode_value(const ConfigKey& /*key*/, const YAML::Node& node, bool& out) {
   if (is_plain_scalar(node)) {
     const std::string& s = node.Scalar();
     if (s == "true" || s == "True" || s == "TRUE") {
@@ -99,6 +146,9 @@ std::string decode_value(const ConfigKey& key, const YAML::Node& node, std::stri
     if (std::string err = decode_choice(key, node, ignored); !err.empty()) {
       return err;
     }
+  }
+  if (!is_clean_utf8(node.Scalar())) {
+    return "expected printable UTF-8 text (no control characters)";
   }
   out = node.Scalar();
   return {};
@@ -182,7 +232,9 @@ void emit_value(const ConfigKey& /*key*/, bool v, YAML::Emitter& out) {
   out << (v ? "true" : "false");
 }
 
-void emit_value(const ConfigKey& /*key*/, double v, YAML::Emitter& out) { out << format_number(v); }
+void emit_value(const ConfigKey& /*key*/, double v, YAML::Emitter& out) {
+  out << format_number(v);
+}
 
 void emit_value(const ConfigKey& /*key*/, const std::string& v, YAML::Emitter& out) {
   out << YAML::DoubleQuoted << v;
@@ -196,7 +248,9 @@ void emit_value(const ConfigKey& /*key*/, std::span<const double> v, YAML::Emitt
   out << YAML::EndSeq;
 }
 
-void emit_integer(std::int64_t v, YAML::Emitter& out) { out << std::to_string(v); }
+void emit_integer(std::int64_t v, YAML::Emitter& out) {
+  out << std::to_string(v);
+}
 
 void emit_choice(const ConfigKey& key, int v, YAML::Emitter& out) {
   for (const EnumName& e : key.limits.choices) {

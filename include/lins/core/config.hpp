@@ -12,6 +12,8 @@
 
 #include "lins/common/lidar_types.hpp"
 
+// Aligned one-line doc comments: not reformatted.
+// clang-format off
 namespace lins {
 
 struct LidarConfig {
@@ -81,3 +83,4 @@ struct Config {
 };
 
 }  // namespace lins
+// clang-format on

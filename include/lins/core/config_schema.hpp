@@ -27,18 +27,26 @@ struct EnumName {
 struct Limits {
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
-  bool min_open = false;  ///< true: value must be > min
-  bool max_open = false;  ///< true: value must be < max
+  bool min_open = false;                ///< true: value must be > min
+  bool max_open = false;                ///< true: value must be < max
   std::span<const EnumName> choices{};  ///< non-empty: the value must be one of these names
   std::size_t max_items = std::numeric_limits<std::size_t>::max();  ///< lists only
 };
 
-[[nodiscard]] constexpr Limits any_value() { return {}; }
-[[nodiscard]] constexpr Limits range(double lo, double hi) { return Limits{lo, hi}; }
+[[nodiscard]] constexpr Limits any_value() {
+  return {};
+}
+[[nodiscard]] constexpr Limits range(double lo, double hi) {
+  return Limits{lo, hi};
+}
 /// (lo, hi]: strictly greater than lo.
-[[nodiscard]] constexpr Limits above(double lo, double hi) { return Limits{lo, hi, true, false}; }
+[[nodiscard]] constexpr Limits above(double lo, double hi) {
+  return Limits{lo, hi, true, false};
+}
 /// [lo, hi): strictly below hi.
-[[nodiscard]] constexpr Limits below(double lo, double hi) { return Limits{lo, hi, false, true}; }
+[[nodiscard]] constexpr Limits below(double lo, double hi) {
+  return Limits{lo, hi, false, true};
+}
 [[nodiscard]] constexpr Limits one_of(std::span<const EnumName> names) {
   Limits l;
   l.choices = names;
@@ -78,12 +86,13 @@ void emit_integer(std::int64_t v, YAML::Emitter& out);
 void emit_choice(const ConfigKey& key, int v, YAML::Emitter& out);
 
 template <typename T>
-  requires std::is_integral_v<T> && (!std::is_same_v<T, bool>)
-std::string decode_value(const ConfigKey& key, const YAML::Node& node, T& out) {
+requires std::is_integral_v<T> &&(!std::is_same_v<T, bool>)std::string
+    decode_value(const ConfigKey& key, const YAML::Node& node, T& out) {
   std::int64_t v = 0;
   static_assert(sizeof(T) < 8 || std::is_signed_v<T>, "uint64 keys are not supported");
-  std::string err = decode_integer(key, node, static_cast<std::int64_t>(std::numeric_limits<T>::min()),
-                                   static_cast<std::int64_t>(std::numeric_limits<T>::max()), v);
+  std::string err =
+      decode_integer(key, node, static_cast<std::int64_t>(std::numeric_limits<T>::min()),
+                     static_cast<std::int64_t>(std::numeric_limits<T>::max()), v);
   if (err.empty()) {
     out = static_cast<T>(v);
   }
@@ -91,8 +100,8 @@ std::string decode_value(const ConfigKey& key, const YAML::Node& node, T& out) {
 }
 
 template <typename E>
-  requires std::is_enum_v<E>
-std::string decode_value(const ConfigKey& key, const YAML::Node& node, E& out) {
+requires std::is_enum_v<E> std::string decode_value(const ConfigKey& key, const YAML::Node& node,
+                                                    E& out) {
   int v = 0;
   std::string err = decode_choice(key, node, v);
   if (err.empty()) {
@@ -107,13 +116,13 @@ std::string decode_value(const ConfigKey& key, const YAML::Node& node, std::arra
 }
 
 template <typename T>
-  requires std::is_integral_v<T> && (!std::is_same_v<T, bool>)
-void emit_value(const ConfigKey& /*key*/, T v, YAML::Emitter& out) {
+requires std::is_integral_v<T> &&
+    (!std::is_same_v<T, bool>)void emit_value(const ConfigKey& /*key*/, T v, YAML::Emitter& out) {
   emit_integer(static_cast<std::int64_t>(v), out);
 }
 
 template <typename E>
-  requires std::is_enum_v<E>
+requires std::is_enum_v<E>
 void emit_value(const ConfigKey& key, E v, YAML::Emitter& out) {
   emit_choice(key, static_cast<int>(v), out);
 }
@@ -151,7 +160,8 @@ std::string apply_field(const ConfigKey& key, const YAML::Node& node, Config& co
 template <typename F>
 void emit_field(const ConfigKey& key, const Config& config, YAML::Emitter& out) {
   // F only returns the member's address; nothing is written through it here.
-  emit_value(key, *F{}(const_cast<Config&>(config)), out);  // NOLINT(cppcoreguidelines-pro-type-const-cast)
+  emit_value(key, *F{}(const_cast<Config&>(config)),
+             out);  // NOLINT(cppcoreguidelines-pro-type-const-cast)
 }
 
 template <typename T>
@@ -189,8 +199,8 @@ template <typename F, typename Check = NoCheck>
 ConfigKey make_key(std::string_view name, F /*field*/, Limits limits, std::string_view doc,
                    Check /*check*/ = {}) {
   using T = detail::FieldType<F>;
-  return ConfigKey{name, detail::type_name<T>(), doc, limits, &detail::apply_field<F, Check>,
-                   &detail::emit_field<F>};
+  return ConfigKey{name,   detail::type_name<T>(),         doc,
+                   limits, &detail::apply_field<F, Check>, &detail::emit_field<F>};
 }
 
 /// The schema, in dump order (keys of one section are contiguous).
@@ -200,8 +210,8 @@ std::span<const ConfigKey> config_keys();
 const ConfigKey* find_config_key(std::string_view dotted);
 
 // --- reusable checks (src/core/config_schema.cpp) ---------------------------------------------
-std::string check_host_port(std::string& value);       ///< "host:port", port 1..65535
-std::string check_ipv4_or_empty(std::string& value);   ///< dotted quad or ""
+std::string check_host_port(std::string& value);              ///< "host:port", port 1..65535
+std::string check_ipv4_or_empty(std::string& value);          ///< dotted quad or ""
 std::string check_unit_quaternion(std::array<double, 4>& q);  ///< |q| within 1e-3 of 1, normalised
 
 }  // namespace lins::config
