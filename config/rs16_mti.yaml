@@ -44,3 +44,11 @@ extrinsic:
 output:
   destination: "127.0.0.1:9870" # host:port the pose datagrams are sent to (UDP)
   format: linsd                 # linsd | mavlink (ODOMETRY)
+
+mapping:
+  enabled: true                 # run the map-refined odometry (MRO) stage
+  loop_closure: false           # close loops when a visited place is seen again
+  local_radius: 80              # m; local map kept around the vehicle (memory is bounded)
+  keyframe_distance: 1          # m travelled between map keyframes
+  keyframe_angle_deg: 8.6       # deg turned between map keyframes
+  map_path: "map.pcd"           # map written by linsd run on SIGUSR1 and at shutdown

@@ -34,10 +34,11 @@ if command -v clang++ >/dev/null 2>&1; then
     for f in "${fuzzers[@]}"; do
       exe=$(find build-fuzz -type f -name "$f" -perm -u+x | head -1)
       corpus="build-fuzz/corpus/$f"; mkdir -p "$corpus"
+      seeds=$(find tests -type d -name "${f}_corpus" | head -1)  # committed seeds, read only
       echo "-- $f for ${LINS_FUZZ_SECONDS:-20} s"
       log="build-fuzz/$f.log"
       if ! "$exe" -max_total_time="${LINS_FUZZ_SECONDS:-20}" -print_final_stats=1 \
-           -artifact_prefix="build-fuzz/$f-" "$corpus" >"$log" 2>&1; then
+           -artifact_prefix="build-fuzz/$f-" "$corpus" $seeds >"$log" 2>&1; then
         tail -40 "$log"; echo "fuzzer $f failed (artifact in build-fuzz/)"; exit 1
       fi
       grep -E "stat::number_of_executed_units" "$log" || true

@@ -69,6 +69,13 @@ std::vector<ConfigKey> build_keys() {
     // output.*
     make_key("output.destination", [](C& c) { return &c.output.destination; }, any_value(), "host:port the pose datagrams are sent to", [](std::string& v) { return check_host_port(v); }),
     make_key("output.format", [](C& c) { return &c.output.format; }, one_of(kOutputFormats), "pose stream protocol: linsd | mavlink (ODOMETRY)"),
+
+    make_key("mapping.enabled", [](C& c) { return &c.mapping.enabled; }, any_value(), "run the map-refined odometry (MRO) stage"),
+    make_key("mapping.loop_closure", [](C& c) { return &c.mapping.loop_closure; }, any_value(), "close loops when a visited place is seen again"),
+    make_key("mapping.local_radius", [](C& c) { return &c.mapping.local_radius; }, above(5.0, 1000.0), "m, local map kept around the vehicle"),
+    make_key("mapping.keyframe_distance", [](C& c) { return &c.mapping.keyframe_distance; }, above(0.0, 100.0), "m travelled between map keyframes"),
+    make_key("mapping.keyframe_angle_deg", [](C& c) { return &c.mapping.keyframe_angle_deg; }, above(0.0, 180.0), "deg turned between map keyframes"),
+    make_key("mapping.map_path", [](C& c) { return &c.mapping.map_path; }, any_value(), "map file written by linsd run on request (SIGUSR1) and at shutdown"),
   };
 }
 

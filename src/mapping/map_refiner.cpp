@@ -106,3 +106,16 @@ MappingOutput MapRefiner::process(const MappingInput& in) {
 }
 
 }  // namespace lins::mapping
+
+namespace lins::mapping {
+
+MapRefinerParams params_from_config(const MappingConfig& c) {
+  MapRefinerParams p;
+  p.loop.enabled = c.loop_closure;
+  p.local_radius = static_cast<float>(c.local_radius);
+  p.keyframe_distance = c.keyframe_distance;
+  p.keyframe_angle = c.keyframe_angle_deg * 3.14159265358979323846 / 180.0;
+  return p;
+}
+
+}  // namespace lins::mapping

@@ -73,11 +73,23 @@ struct OutputConfig {
   bool operator==(const OutputConfig&) const = default;
 };
 
+struct MappingConfig {
+  bool enabled = true;              ///< mapping.enabled: map-refined odometry (MRO) stage on
+  bool loop_closure = false;        ///< mapping.loop_closure: close loops on revisits
+  double local_radius = 80.0;       ///< mapping.local_radius, m: local map kept around the vehicle
+  double keyframe_distance = 1.0;   ///< mapping.keyframe_distance, m between map keyframes
+  double keyframe_angle_deg = 8.6;  ///< mapping.keyframe_angle_deg, deg between map keyframes
+  std::string map_path = "map.pcd"; ///< mapping.map_path: where `linsd run` saves the map (relative to its state dir)
+
+  bool operator==(const MappingConfig&) const = default;
+};
+
 struct Config {
   LidarConfig lidar;
   ImuConfig imu;
   ExtrinsicConfig extrinsic;  ///< extrinsic.lidar_in_imu.*
   OutputConfig output;
+  MappingConfig mapping;
 
   bool operator==(const Config&) const = default;
 };

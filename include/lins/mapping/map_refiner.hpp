@@ -88,3 +88,12 @@ class MapRefiner {
 };
 
 }  // namespace lins::mapping
+
+#include "lins/core/config.hpp"
+
+namespace lins::mapping {
+
+/// The refiner's parameters from the `mapping.*` configuration keys (others keep their defaults).
+[[nodiscard]] MapRefinerParams params_from_config(const MappingConfig& c);
+
+}  // namespace lins::mapping
