@@ -7,6 +7,10 @@ add_library(lins_io STATIC
   pcap_writer.cpp
   xlog.cpp
   mtb_source.cpp
+  clock.cpp
+  wait_readable.cpp
+  udp_source.cpp
+  serial_source.cpp
 )
 target_link_libraries(lins_io
   PUBLIC lins_common spdlog::spdlog Boost::boost Threads::Threads

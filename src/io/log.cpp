@@ -1,7 +1,8 @@
 #include "lins/io/log.hpp"
 
-#include <memory>
 #include <spdlog/spdlog.h>
+
+#include <memory>
 
 namespace lins::io {
 

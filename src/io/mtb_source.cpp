@@ -10,10 +10,13 @@
 namespace lins::io {
 
 MtbSource::MtbSource(std::filesystem::path path, std::size_t chunk_bytes)
-    : path_(std::move(path)), name_("mtb:" + path_.string()), buffer_(std::max<std::size_t>(chunk_bytes, 1)) {
+    : path_(std::move(path)),
+      name_("mtb:" + path_.string()),
+      buffer_(std::max<std::size_t>(chunk_bytes, 1)) {
   file_ = std::fopen(path_.c_str(), "rb");
   if (file_ == nullptr) {
-    throw std::runtime_error("serial log " + path_.string() + ": cannot open: " + std::strerror(errno));
+    throw std::runtime_error("serial log " + path_.string() +
+                             ": cannot open: " + std::strerror(errno));
   }
 }
 

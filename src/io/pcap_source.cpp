@@ -22,14 +22,19 @@ constexpr int kDltIpv4 = 228;
 
 std::optional<LinkLayer> link_layer_of(int dlt) {
   switch (dlt) {
-    case DLT_EN10MB: return LinkLayer::kEthernet;
-    case DLT_LINUX_SLL: return LinkLayer::kLinuxSll;
-    case kDltLinuxSll2: return LinkLayer::kLinuxSll2;
+    case DLT_EN10MB:
+      return LinkLayer::kEthernet;
+    case DLT_LINUX_SLL:
+      return LinkLayer::kLinuxSll;
+    case kDltLinuxSll2:
+      return LinkLayer::kLinuxSll2;
     case DLT_RAW:
     case kDltRawOpenBsd:
     case kLinktypeRaw:
-    case kDltIpv4: return LinkLayer::kRawIpv4;
-    default: return std::nullopt;
+    case kDltIpv4:
+      return LinkLayer::kRawIpv4;
+    default:
+      return std::nullopt;
   }
 }
 
@@ -100,16 +105,24 @@ ReadStatus PcapSource::handle_read_failure(int rc, long offset) {
 PcapSource::Frame PcapSource::parse_frame(ByteSpan frame, SourceRecord& out) {
   UdpDatagram dgram;
   switch (parse_udp_frame(*link_layer_of(link_type_), frame, dgram)) {
-    case FrameResult::kUdp: break;
-    case FrameResult::kUnrelated: ++stats_.filtered; return Frame::kSkipped;
-    case FrameResult::kFragment: ++stats_.fragments; return Frame::kSkipped;
-    case FrameResult::kTruncated: ++stats_.truncated; return Frame::kSkipped;
-    case FrameResult::kMalformed: ++stats_.malformed; return Frame::kSkipped;
+    case FrameResult::kUdp:
+      break;
+    case FrameResult::kUnrelated:
+      ++stats_.filtered;
+      return Frame::kSkipped;
+    case FrameResult::kFragment:
+      ++stats_.fragments;
+      return Frame::kSkipped;
+    case FrameResult::kTruncated:
+      ++stats_.truncated;
+      return Frame::kSkipped;
+    case FrameResult::kMalformed:
+      ++stats_.malformed;
+      return Frame::kSkipped;
   }
   const bool port_ok =
-      filter_.dst_ports.empty() ||
-      std::find(filter_.dst_ports.begin(), filter_.dst_ports.end(), dgram.dst_port) !=
-          filter_.dst_ports.end();
+      filter_.dst_ports.empty() || std::find(filter_.dst_ports.begin(), filter_.dst_ports.end(),
+                                             dgram.dst_port) != filter_.dst_ports.end();
   const bool src_ok = !filter_.src_ip || *filter_.src_ip == dgram.src_ip;
   if (!port_ok || !src_ok) {
     ++stats_.filtered;

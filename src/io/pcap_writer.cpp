@@ -69,7 +69,9 @@ PcapWriter::~PcapWriter() {
   if (file_ != nullptr) std::fclose(file_);
 }
 
-void PcapWriter::flush() { std::fflush(file_); }
+void PcapWriter::flush() {
+  std::fflush(file_);
+}
 
 bool PcapWriter::write_record(TimeNs t, ByteSpan frame, std::uint32_t orig_len) {
   return write_pieces(t, frame, {}, orig_len);
@@ -113,11 +115,12 @@ bool PcapWriter::write_udp(TimeNs t, std::uint32_t src_ip, std::uint16_t src_por
   store_be<std::uint16_t>(h, 12, 0x0800);
   const MutableByteSpan ip = MutableByteSpan(h).subspan(kEthHeader, kIpHeader);
   ip[0] = 0x45;  // IPv4, IHL 5
-  store_be<std::uint16_t>(ip, 2, static_cast<std::uint16_t>(kIpHeader + kUdpHeader + payload.size()));
+  store_be<std::uint16_t>(ip, 2,
+                          static_cast<std::uint16_t>(kIpHeader + kUdpHeader + payload.size()));
   store_be<std::uint16_t>(ip, 4, ip_id_++);
   store_be<std::uint16_t>(ip, 6, 0x4000);  // don't fragment
-  ip[8] = 64;                               // TTL
-  ip[9] = 17;                               // UDP
+  ip[8] = 64;                              // TTL
+  ip[9] = 17;                              // UDP
   store_be<std::uint32_t>(ip, 12, src_ip);
   store_be<std::uint32_t>(ip, 16, dst_ip);
   store_be<std::uint16_t>(ip, 10, ipv4_header_checksum(ip));

@@ -7,8 +7,8 @@ namespace lins::io {
 namespace {
 
 constexpr std::uint16_t kEtherTypeIpv4 = 0x0800;
-constexpr std::uint16_t kEtherTypeVlan = 0x8100;   // 802.1Q
-constexpr std::uint16_t kEtherTypeQinQ = 0x88A8;   // 802.1ad
+constexpr std::uint16_t kEtherTypeVlan = 0x8100;  // 802.1Q
+constexpr std::uint16_t kEtherTypeQinQ = 0x88A8;  // 802.1ad
 constexpr std::uint16_t kEtherTypeQinQOld = 0x9100;
 constexpr std::size_t kMaxVlanTags = 4;
 

@@ -27,6 +27,7 @@ struct UdpDatagram {
 };
 
 /// Parses `frame` (captured bytes only; never reads past its end).
-[[nodiscard]] FrameResult parse_udp_frame(LinkLayer link, ByteSpan frame, UdpDatagram& out) noexcept;
+[[nodiscard]] FrameResult parse_udp_frame(LinkLayer link, ByteSpan frame,
+                                          UdpDatagram& out) noexcept;
 
 }  // namespace lins::io

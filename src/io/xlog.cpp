@@ -27,7 +27,8 @@ std::runtime_error xlog_error(const std::filesystem::path& path, const std::stri
 
 XlogWriter::XlogWriter(const std::filesystem::path& path) {
   file_ = std::fopen(path.c_str(), "wb");
-  if (file_ == nullptr) throw xlog_error(path, std::string("cannot create: ") + std::strerror(errno));
+  if (file_ == nullptr)
+    throw xlog_error(path, std::string("cannot create: ") + std::strerror(errno));
   std::array<std::uint8_t, kXlogFileHeaderSize> h{};
   std::copy(kXlogMagic.begin(), kXlogMagic.end(), h.begin() + kMagicOffset);
   store_le<std::uint16_t>(h, kVersionOffset, kXlogVersion);
@@ -44,7 +45,9 @@ XlogWriter::~XlogWriter() {
   if (file_ != nullptr) std::fclose(file_);
 }
 
-void XlogWriter::flush() { std::fflush(file_); }
+void XlogWriter::flush() {
+  std::fflush(file_);
+}
 
 bool XlogWriter::write(TimeNs receive_time, ByteSpan bytes) {
   if (bytes.size() > kXlogMaxRecord) {
@@ -54,8 +57,9 @@ bool XlogWriter::write(TimeNs receive_time, ByteSpan bytes) {
   std::array<std::uint8_t, kXlogRecordHeaderSize> h{};
   store_le<std::int64_t>(h, kTimeOffset, receive_time);
   store_le<std::uint32_t>(h, kLengthOffset, static_cast<std::uint32_t>(bytes.size()));
-  const bool ok = std::fwrite(h.data(), 1, h.size(), file_) == h.size() &&
-                  (bytes.empty() || std::fwrite(bytes.data(), 1, bytes.size(), file_) == bytes.size());
+  const bool ok =
+      std::fwrite(h.data(), 1, h.size(), file_) == h.size() &&
+      (bytes.empty() || std::fwrite(bytes.data(), 1, bytes.size(), file_) == bytes.size());
   if (!ok) {
     ++write_errors_;
     return false;
@@ -67,7 +71,8 @@ bool XlogWriter::write(TimeNs receive_time, ByteSpan bytes) {
 XlogSource::XlogSource(std::filesystem::path path)
     : path_(std::move(path)), name_("xlog:" + path_.string()) {
   file_ = std::fopen(path_.c_str(), "rb");
-  if (file_ == nullptr) throw xlog_error(path_, std::string("cannot open: ") + std::strerror(errno));
+  if (file_ == nullptr)
+    throw xlog_error(path_, std::string("cannot open: ") + std::strerror(errno));
   std::array<std::uint8_t, kXlogFileHeaderSize> h{};
   const std::size_t got = std::fread(h.data(), 1, h.size(), file_);
   const auto close_and_throw = [&](const std::string& what) {
@@ -95,8 +100,9 @@ ReadStatus XlogSource::cut_off(std::uint64_t offset, std::size_t got, std::size_
   done_ = true;
   truncated_tail_offset_ = offset;
   ++stats_.truncated;
-  io_logger().warn("xlog {}: last record cut off at byte offset {} ({} of {} bytes); {} records used",
-                   path_.string(), offset, got, wanted, stats_.records);
+  io_logger().warn(
+      "xlog {}: last record cut off at byte offset {} ({} of {} bytes); {} records used",
+      path_.string(), offset, got, wanted, stats_.records);
   return ReadStatus::kEndOfStream;
 }
 

@@ -34,7 +34,8 @@ TEST(io_pcap, EthernetRoundTripThroughWriter) {
   {
     PcapWriter w(path);
     EXPECT_TRUE(w.write_udp(kT0, 0xC0A801C9, 2368, 0xC0A801FF, 2368, test::pattern(1206, 1)));
-    EXPECT_TRUE(w.write_udp(kT0 + 1'000, 0xC0A801C9, 8308, 0xC0A801FF, 8308, test::pattern(512, 2)));
+    EXPECT_TRUE(
+        w.write_udp(kT0 + 1'000, 0xC0A801C9, 8308, 0xC0A801FF, 8308, test::pattern(512, 2)));
     EXPECT_TRUE(w.write_udp(kT0 + 2'000, 0x0A000001, 40000, 0xC0A801FF, 2368, test::pattern(3, 3)));
     EXPECT_EQ(w.records(), 3U);
   }
@@ -125,22 +126,34 @@ TEST_P(io_pcap_link, DeliversUdpAndSkipsUnrelated) {
   EXPECT_EQ(recs[1].receive_time, kT0 - 789 + 3 * kNsPerMs);  // microsecond file
 }
 
-Bytes wrap_eth(const Bytes& l3) { return test::ethernet({}, 0x0800, l3); }
-Bytes wrap_vlan(const Bytes& l3) { return test::ethernet({0x8100}, 0x0800, l3); }
-Bytes wrap_qinq(const Bytes& l3) { return test::ethernet({0x88A8, 0x8100}, 0x0800, l3); }
-Bytes wrap_sll(const Bytes& l3) { return test::linux_sll(0x0800, l3); }
+Bytes wrap_eth(const Bytes& l3) {
+  return test::ethernet({}, 0x0800, l3);
+}
+Bytes wrap_vlan(const Bytes& l3) {
+  return test::ethernet({0x8100}, 0x0800, l3);
+}
+Bytes wrap_qinq(const Bytes& l3) {
+  return test::ethernet({0x88A8, 0x8100}, 0x0800, l3);
+}
+Bytes wrap_sll(const Bytes& l3) {
+  return test::linux_sll(0x0800, l3);
+}
 Bytes wrap_sll_vlan(const Bytes& l3) {
   Bytes tagged = {0x00, 0x64, 0x08, 0x00};
   test::append(tagged, l3);
   return test::linux_sll(0x8100, tagged);
 }
-Bytes wrap_sll2(const Bytes& l3) { return test::linux_sll2(0x0800, l3); }
+Bytes wrap_sll2(const Bytes& l3) {
+  return test::linux_sll2(0x0800, l3);
+}
 Bytes wrap_sll2_vlan(const Bytes& l3) {
   Bytes tagged = {0x00, 0x64, 0x08, 0x00};
   test::append(tagged, l3);
   return test::linux_sll2(0x8100, tagged);
 }
-Bytes wrap_raw(const Bytes& l3) { return l3; }
+Bytes wrap_raw(const Bytes& l3) {
+  return l3;
+}
 
 INSTANTIATE_TEST_SUITE_P(
     AllLinks, io_pcap_link,
@@ -162,8 +175,8 @@ TEST(io_pcap, NanosecondAndBigEndianFiles) {
       opt.nanosecond = nano;
       opt.big_endian = big;
       const Bytes p = test::pattern(77, 6);
-      const auto path = write_frames(dir, kLinkTypeEthernet,
-                                     {wrap_eth(test::ipv4_udp({}, 1, 2368, p))}, opt);
+      const auto path =
+          write_frames(dir, kLinkTypeEthernet, {wrap_eth(test::ipv4_udp({}, 1, 2368, p))}, opt);
       PcapSource src(path);
       std::vector<Bytes> payloads;
       const auto recs = read_all(src, &payloads);
@@ -182,10 +195,10 @@ TEST(io_pcap, FiltersByPortAndSourceAddress) {
   other.src = 0x0A000002;
   const Bytes p = test::pattern(10, 7);
   const std::vector<Bytes> frames = {
-      wrap_eth(test::ipv4_udp({}, 2368, 2368, p)),     // accepted
-      wrap_eth(test::ipv4_udp({}, 53, 53, p)),         // wrong port
-      wrap_eth(test::ipv4_udp(other, 2368, 2368, p)),  // wrong source
-      wrap_eth(test::ipv4_udp({}, 8308, 8308, p)),     // accepted
+      wrap_eth(test::ipv4_udp({}, 2368, 2368, p)),       // accepted
+      wrap_eth(test::ipv4_udp({}, 53, 53, p)),           // wrong port
+      wrap_eth(test::ipv4_udp(other, 2368, 2368, p)),    // wrong source
+      wrap_eth(test::ipv4_udp({}, 8308, 8308, p)),       // accepted
       test::ethernet({}, 0x0806, test::pattern(28, 1)),  // ARP
       test::ethernet({}, 0x86DD, test::pattern(60, 1)),  // IPv6
   };
@@ -209,12 +222,15 @@ TEST(io_pcap, IpOptionsFragmentsAndShortCaptures) {
   later_fragment.flags_fragment = 0x00B9;
   const Bytes p = test::pattern(200, 8);
   Bytes cut = wrap_eth(test::ipv4_udp({}, 2368, 2368, p));
-  cut.resize(cut.size() - 50);  // snapped: caplen < UDP length
+  cut.erase(cut.end() - 50, cut.end());  // snapped: caplen < UDP length
   Bytes bad_udp = wrap_eth(test::ipv4_udp({}, 2368, 2368, {}));
   bad_udp[14 + 20 + 5] = 4;  // UDP length 4 < 8
   const std::vector<Bytes> frames = {
-      wrap_eth(test::ipv4_udp(options, 2368, 2368, p)), wrap_eth(test::ipv4_udp(more_fragments, 2368, 2368, p)),
-      wrap_eth(test::ipv4_udp(later_fragment, 2368, 2368, p)), cut, bad_udp,
+      wrap_eth(test::ipv4_udp(options, 2368, 2368, p)),
+      wrap_eth(test::ipv4_udp(more_fragments, 2368, 2368, p)),
+      wrap_eth(test::ipv4_udp(later_fragment, 2368, 2368, p)),
+      cut,
+      bad_udp,
       Bytes{0x01, 0x02, 0x03},  // runt: not even an Ethernet header
       wrap_eth(test::ipv4_udp({}, 2368, 2368, test::pattern(5, 1))),
   };
@@ -232,7 +248,7 @@ TEST(io_pcap, IpOptionsFragmentsAndShortCaptures) {
 TEST(io_pcap, EthernetPaddingIsNotPayload) {
   test::TempDir dir("pad");
   Bytes f = wrap_eth(test::ipv4_udp({}, 2368, 2368, test::pattern(4, 1)));
-  f.resize(60, 0xEE);  // minimum Ethernet frame
+  test::append(f, Bytes(60 - 46, 0xEE));  // padded to the minimum Ethernet frame (60)
   PcapSource src(write_frames(dir, kLinkTypeEthernet, {f}));
   std::vector<Bytes> payloads;
   ASSERT_EQ(read_all(src, &payloads).size(), 1U);
@@ -240,7 +256,8 @@ TEST(io_pcap, EthernetPaddingIsNotPayload) {
 }
 
 TEST(io_pcap, CutOffLastRecordWarnsWithOffsetAndKeepsCompletePackets) {
-  for (const std::size_t cut : {std::size_t{1}, std::size_t{1000}, std::size_t{16 + 1206 + 42 - 5}}) {
+  for (const std::size_t cut :
+       {std::size_t{1}, std::size_t{1000}, std::size_t{16 + 1206 + 42 - 5}}) {
     test::TempDir dir("cut" + std::to_string(cut));
     const auto path = dir.file("cut.pcap");
     constexpr std::size_t kRecord = 16 + 14 + 20 + 8 + 1206;

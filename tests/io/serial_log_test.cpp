@@ -33,7 +33,8 @@ TEST(io_xlog, RoundTripKeepsBytesAndTimes) {
   test::TempDir dir("xlog_rt");
   const auto path = dir.file("a.xlog");
   std::vector<Bytes> chunks;
-  for (std::size_t i = 0; i < 50; ++i) chunks.push_back(test::pattern((i * 37) % 300, static_cast<std::uint8_t>(i)));
+  for (std::size_t i = 0; i < 50; ++i)
+    chunks.push_back(test::pattern((i * 37) % 300, static_cast<std::uint8_t>(i)));
   {
     XlogWriter w(path);
     for (std::size_t i = 0; i < chunks.size(); ++i) {
@@ -62,7 +63,8 @@ TEST(io_xlog, CutOffLastRecordWarnsWithOffset) {
     const auto path = dir.file("cut.xlog");
     {
       XlogWriter w(path);
-      for (int i = 0; i < 3; ++i) w.write(1000 + i, test::pattern(100, static_cast<std::uint8_t>(i)));
+      for (int i = 0; i < 3; ++i)
+        w.write(1000 + i, test::pattern(100, static_cast<std::uint8_t>(i)));
     }
     std::filesystem::resize_file(path, 16 + 3 * 112 - cut);
     test::LogCapture log;
@@ -106,7 +108,7 @@ TEST(io_xlog, ImpossibleLengthIsAnErrorAfterTheGoodRecords) {
 TEST(io_xlog, RejectsOtherFilesNamingThem) {
   test::TempDir dir("xlog_rej");
   const auto raw = dir.file("raw.mtb");
-  test::write_bytes(raw, "\xFA\xFF\x36\x00\xCB");
+  test::write_bytes(raw, std::string("\xFA\xFF\x36\x00\xCB", 5));
   EXPECT_FALSE(is_xlog_file(raw));
   try {
     XlogSource src(raw);
@@ -147,7 +149,7 @@ TEST(io_mtb, OpenSerialLogDetectsByMagic) {
     w.write(42, test::pattern(5, 1));
   }
   const auto m = dir.file("log.xlog");
-  test::write_bytes(m, "\xFA\xFF\x36\x00\xCB");
+  test::write_bytes(m, std::string("\xFA\xFF\x36\x00\xCB", 5));
   SourceRecord rec;
   auto xs = open_serial_log(x);
   ASSERT_EQ(xs->read(rec, 0ms), ReadStatus::kOk);

@@ -2,6 +2,9 @@
 // is checked against hand-laid bytes (link headers, VLAN tags, IPv4 options, fragments).
 #pragma once
 
+#include <spdlog/sinks/ostream_sink.h>
+#include <unistd.h>
+
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -9,9 +12,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <spdlog/sinks/ostream_sink.h>
-#include <unistd.h>
 
 #include "lins/io/log.hpp"
 
@@ -27,7 +27,9 @@ inline void put_be32(Bytes& b, std::uint32_t v) {
   put_be16(b, static_cast<std::uint16_t>(v >> 16U));
   put_be16(b, static_cast<std::uint16_t>(v));
 }
-inline void append(Bytes& b, const Bytes& tail) { b.insert(b.end(), tail.begin(), tail.end()); }
+inline void append(Bytes& b, const Bytes& tail) {
+  b.insert(b.end(), tail.begin(), tail.end());
+}
 
 struct IpSpec {
   std::uint32_t src = 0xC0A801C9;  // 192.168.1.201

@@ -20,8 +20,8 @@ inline constexpr std::uint32_t kLinkTypeLinuxSll2 = 276;
 
 struct PcapFileOptions {
   std::uint32_t link_type = kLinkTypeEthernet;
-  bool nanosecond = false;   ///< magic 0xa1b23c4d and ns fractions instead of 0xa1b2c3d4 / us
-  bool big_endian = false;   ///< write the headers big-endian (readers must swap)
+  bool nanosecond = false;         ///< magic 0xa1b23c4d and ns fractions instead of 0xa1b2c3d4 / us
+  bool big_endian = false;         ///< write the headers big-endian (readers must swap)
   std::uint32_t snaplen = 262144;  ///< libpcap's maximum
 };
 

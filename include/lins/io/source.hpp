@@ -15,7 +15,7 @@ namespace lins::io {
 /// One datagram (UDP, pcap) or one chunk of serial bytes (serial port, .mtb, .xlog).
 struct SourceRecord {
   enum class Kind : std::uint8_t { kDatagram, kSerialBytes } kind = Kind::kDatagram;
-  TimeNs receive_time = 0;  ///< run clock, ns; 0 when the source has no receive times (.mtb)
+  TimeNs receive_time = 0;   ///< run clock, ns; 0 when the source has no receive times (.mtb)
   std::uint32_t src_ip = 0;  ///< host order; 0 for serial bytes
   std::uint16_t src_port = 0;
   std::uint32_t dst_ip = 0;  ///< host order; 0 for serial bytes
@@ -32,10 +32,11 @@ enum class ReadStatus : std::uint8_t {
 
 /// Counters every source keeps (STYLE.md practice 3).
 struct SourceStats {
-  std::uint64_t records = 0;      ///< records delivered with kOk
-  std::uint64_t bytes = 0;        ///< payload bytes delivered
-  std::uint64_t filtered = 0;     ///< ignored: wrong port/address, non-UDP, unrelated traffic
-  std::uint64_t truncated = 0;    ///< records shorter than they claim (caplen < UDP length, cut-off tail)
+  std::uint64_t records = 0;   ///< records delivered with kOk
+  std::uint64_t bytes = 0;     ///< payload bytes delivered
+  std::uint64_t filtered = 0;  ///< ignored: wrong port/address, non-UDP, unrelated traffic
+  std::uint64_t truncated =
+      0;  ///< records shorter than they claim (caplen < UDP length, cut-off tail)
   std::uint64_t fragments = 0;    ///< IPv4 fragments (not reassembled, skipped)
   std::uint64_t malformed = 0;    ///< inconsistent headers (bad IHL, UDP length < 8, ...)
   std::uint64_t oversize = 0;     ///< datagrams larger than the receive buffer allows
@@ -55,10 +56,14 @@ class Source {
 
 [[nodiscard]] constexpr std::string_view to_string(ReadStatus s) noexcept {
   switch (s) {
-    case ReadStatus::kOk: return "ok";
-    case ReadStatus::kTimeout: return "timeout";
-    case ReadStatus::kEndOfStream: return "end-of-stream";
-    case ReadStatus::kError: return "error";
+    case ReadStatus::kOk:
+      return "ok";
+    case ReadStatus::kTimeout:
+      return "timeout";
+    case ReadStatus::kEndOfStream:
+      return "end-of-stream";
+    case ReadStatus::kError:
+      return "error";
   }
   return "unknown";
 }

@@ -1,0 +1,51 @@
+// The lidar side of lins-decode: one decoder front for VLP-16 / Hi-Res and RS-16 packets
+// (data + position/DIFOP), keeping the counters the summary prints.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include "drivers/robosense/rs16_driver.hpp"
+#include "drivers/velodyne/vlp16_decoder.hpp"
+#include "lins/common/lidar_types.hpp"
+#include "lins/core/config.hpp"
+#include "lins/io/source.hpp"
+
+namespace lins::tools {
+
+struct LidarDecodeCounts {
+  std::uint64_t data_packets = 0;   ///< decoded data packets
+  std::uint64_t aux_packets = 0;    ///< position (Velodyne) / DIFOP (RS-16) packets
+  std::uint64_t decode_errors = 0;  ///< data or aux packets the decoder rejected
+  std::uint64_t bad_blocks = 0;
+  std::uint64_t filtered_points = 0;
+  std::uint64_t points = 0;
+  std::optional<std::uint8_t> product_id;  ///< Velodyne product-id byte last seen
+  ReturnMode return_mode = ReturnMode::kUnknown;
+};
+
+class LidarPacketDecoder {
+ public:
+  explicit LidarPacketDecoder(const LidarConfig& config);
+
+  enum class Kind : std::uint8_t { kData, kAux, kRejected };
+  /// Decodes a datagram from the data port into `out`, or consumes an aux-port datagram.
+  Kind decode(const io::SourceRecord& rec, PacketPoints& out);
+
+  [[nodiscard]] LidarGeometry geometry() const noexcept;
+  [[nodiscard]] const LidarDecodeCounts& counts() const noexcept { return counts_; }
+  [[nodiscard]] LidarModel model() const noexcept { return config_.model; }
+
+ private:
+  Kind decode_velodyne(const io::SourceRecord& rec, PacketPoints& out);
+  Kind decode_robosense(const io::SourceRecord& rec, PacketPoints& out);
+  void count_points(const PacketPoints& out);
+
+  LidarConfig config_;
+  std::optional<Vlp16Decoder> vlp16_;
+  std::optional<Rs16Decoder> rs16_;
+  LidarDecodeCounts counts_;
+};
+
+}  // namespace lins::tools
