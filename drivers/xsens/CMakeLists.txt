@@ -5,6 +5,8 @@ add_library(lins_xsens STATIC
   xbus_framer.cpp
   earth_frames.cpp
   mtdata2_decoder.cpp
+  gnss_pvt.cpp
+  imu_sample_extractor.cpp
   xbus_messages.cpp
   xsens_device_configurator.cpp
 )

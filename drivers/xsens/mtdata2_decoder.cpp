@@ -82,7 +82,8 @@ PacketResult decode_integer(const Packet& p, MtData2Message& m) noexcept {
       set(m, MtData2Field::kStatusByte);
       return PacketResult::kDecoded;
     case xdi::kGnssPvtData:
-      if (n != 94) return PacketResult::kSizeMismatch;
+      if (n != kGnssPvtSize) return PacketResult::kSizeMismatch;
+      m.gnss_pvt = decode_gnss_pvt(p.data);
       set(m, MtData2Field::kGnssPvtData);
       return PacketResult::kDecoded;
     default:
@@ -95,8 +96,14 @@ PacketResult decode_utc(const Packet& p, MtData2Message& m) noexcept {
     return PacketResult::kSizeMismatch;
   }
   const ByteSpan d = p.data;
-  m.utc = UtcTimeFields{load_be<std::uint32_t>(d, 0), load_be<std::uint16_t>(d, 4), d[6], d[7],
-                        d[8], d[9], d[10], d[11]};
+  m.utc = UtcTimeFields{load_be<std::uint32_t>(d, 0),
+                        load_be<std::uint16_t>(d, 4),
+                        d[6],
+                        d[7],
+                        d[8],
+                        d[9],
+                        d[10],
+                        d[11]};
   const auto t = utc_fields_to_time_ns(m.utc);
   m.utc_fields_in_range = t.has_value();
   m.utc_time_ns = t.value_or(0);
@@ -105,8 +112,7 @@ PacketResult decode_utc(const Packet& p, MtData2Message& m) noexcept {
 }
 
 // Orientation outputs: converted from the XDI's earth frame to the output frame.
-PacketResult decode_orientation(const Packet& p, MtData2Message& m,
-                                CoordinateFrame to) noexcept {
+PacketResult decode_orientation(const Packet& p, MtData2Message& m, CoordinateFrame to) noexcept {
   const std::uint8_t bits = xdi_coordinate_bits(p.xdi);
   if (bits > 2) {
     return PacketResult::kBadFrame;
@@ -123,8 +129,8 @@ PacketResult decode_orientation(const Packet& p, MtData2Message& m,
     case xdi::kEulerAngles: {
       Vec3d e{};
       if (!read_values(p, e)) return PacketResult::kSizeMismatch;
-      m.euler_rad = change_frame_euler({e[0] * kDegToRad, e[1] * kDegToRad, e[2] * kDegToRad},
-                                       to, from);
+      m.euler_rad =
+          change_frame_euler({e[0] * kDegToRad, e[1] * kDegToRad, e[2] * kDegToRad}, to, from);
       set(m, MtData2Field::kEulerAngles);
       break;
     }
@@ -213,10 +219,19 @@ PacketResult decode_packet(const Packet& p, MtData2Message& m,
 
 bool is_float_type(std::uint16_t type) noexcept {
   switch (type) {
-    case xdi::kTemperature: case xdi::kQuaternion: case xdi::kEulerAngles:
-    case xdi::kRotationMatrix: case xdi::kFreeAcceleration: case xdi::kVelocityXyz:
-    case xdi::kAcceleration: case xdi::kRateOfTurn: case xdi::kDeltaV: case xdi::kDeltaQ:
-    case xdi::kMagneticField: case xdi::kLatLon: case xdi::kPositionEcef:
+    case xdi::kTemperature:
+    case xdi::kQuaternion:
+    case xdi::kEulerAngles:
+    case xdi::kRotationMatrix:
+    case xdi::kFreeAcceleration:
+    case xdi::kVelocityXyz:
+    case xdi::kAcceleration:
+    case xdi::kRateOfTurn:
+    case xdi::kDeltaV:
+    case xdi::kDeltaQ:
+    case xdi::kMagneticField:
+    case xdi::kLatLon:
+    case xdi::kPositionEcef:
     case xdi::kAltitudeEllipsoid:
       return true;
     default:
@@ -226,8 +241,8 @@ bool is_float_type(std::uint16_t type) noexcept {
 
 }  // namespace
 
-Expected<MtData2Message, MtData2Error> decode_mtdata2(ByteSpan payload,
-                                                      const MtData2DecodeOptions& options) noexcept {
+Expected<MtData2Message, MtData2Error> decode_mtdata2(
+    ByteSpan payload, const MtData2DecodeOptions& options) noexcept {
   MtData2Message m;
   std::size_t pos = 0;
   while (pos < payload.size()) {

@@ -7,20 +7,25 @@
 // Coordinate frames. XDI bits 2-3 name the local earth frame (ENU, NED, NWU) an output refers
 // to. The decoder converts to one output frame (MtData2DecodeOptions::output_frame, ENU by
 // default) for these outputs only:
-//   orientation:  Quaternion, EulerAngles, RotationMatrix (the earth side of the sensor-to-earth
-//                 rotation is re-expressed; the sensor frame is unchanged),
-//   earth-frame:  FreeAcceleration, VelocityXYZ.
-// Not converted (sent in the sensor frame, or frame-free): Acceleration, RateOfTurn, DeltaV,
-// DeltaQ, MagneticField, and LatLon / AltitudeEllipsoid / PositionEcef. wire-formats.md §3.6 and
-// §5 item 14: LLCP rev W limits the bits to orientation; later revisions and the ethz driver apply
-// them more widely. We follow "orientation + local-earth-frame vectors"; sensor-frame outputs
-// stay exactly as sent.
+//   * orientation: Quaternion, EulerAngles, RotationMatrix (the earth side of the
+//     sensor-to-earth rotation is re-expressed; the sensor frame is unchanged);
+//   * earth-frame vectors: FreeAcceleration, VelocityXYZ.
+// Not converted (sensor frame, or frame-free): Acceleration, RateOfTurn, DeltaV, DeltaQ,
+// MagneticField, LatLon, AltitudeEllipsoid, PositionEcef.
+//
+// Why: the MTi User Manual (MT0605P.E, "NWU and NED reference coordinate frames") makes NED and
+// NWU by applying a RotLocal matrix to the local frame only, the sensor frame S is unchanged:
+//   NED: [0 1 0; 1 0 0; 0 0 -1]      NWU: [0 1 0; -1 0 0; 0 0 1]
+// wire-formats.md §3.6 and §5 item 14: LLCP rev W limits the bits to orientation; later revisions
+// and the ethz driver apply them more widely. We take "orientation + local-earth-frame vectors";
+// sensor-frame outputs stay exactly as sent.
 #pragma once
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
 
+#include "drivers/xsens/gnss_pvt.hpp"
 #include "drivers/xsens/xbus_constants.hpp"
 #include "lins/common/bytes.hpp"
 #include "lins/common/expected.hpp"
@@ -51,7 +56,7 @@ enum class MtData2Field : std::uint32_t {
   kAltitudeEllipsoid = 1U << 18,
   kPositionEcef = 1U << 19,
   kVelocityXyz = 1U << 20,
-  kGnssPvtData = 1U << 21,  ///< seen (94 bytes), contents not decoded
+  kGnssPvtData = 1U << 21,
   kPacketCounter8 = 1U << 22,
   kSampleTime64 = 1U << 23,
 };
@@ -67,19 +72,19 @@ struct MtData2Message {
   std::uint32_t sample_time_fine = 0;    ///< 10 kHz ticks
   std::uint32_t sample_time_coarse = 0;  ///< s
   std::uint64_t sample_time64 = 0;
-  UtcTimeFields utc;                     ///< as sent
-  TimeNs utc_time_ns = 0;                ///< UNIX ns of `utc` (0 when the fields are out of range)
+  UtcTimeFields utc;       ///< as sent
+  TimeNs utc_time_ns = 0;  ///< UNIX ns of `utc` (0 when the fields are out of range)
   bool utc_fields_in_range = false;
 
-  Quatd quaternion{1.0, 0.0, 0.0, 0.0};  ///< sensor -> output earth frame
-  Vec3d euler_rad{};                     ///< roll, pitch, yaw (Z-Y'-X''), output earth frame
+  Quatd quaternion{1.0, 0.0, 0.0, 0.0};     ///< sensor -> output earth frame
+  Vec3d euler_rad{};                        ///< roll, pitch, yaw (Z-Y'-X''), output earth frame
   std::array<double, 9> rotation_matrix{};  ///< row-major R (earth <- sensor), output frame
-  Vec3d acceleration{};                  ///< m/s^2, sensor frame, includes gravity
-  Vec3d free_acceleration{};             ///< m/s^2, output earth frame, gravity removed
-  Vec3d rate_of_turn{};                  ///< rad/s, sensor frame
-  Vec3d delta_v{};                       ///< m/s, sensor frame
-  Quatd delta_q{1.0, 0.0, 0.0, 0.0};     ///< sensor frame
-  Vec3d magnetic_field{};                ///< a.u., sensor frame
+  Vec3d acceleration{};                     ///< m/s^2, sensor frame, includes gravity
+  Vec3d free_acceleration{};                ///< m/s^2, output earth frame, gravity removed
+  Vec3d rate_of_turn{};                     ///< rad/s, sensor frame
+  Vec3d delta_v{};                          ///< m/s, sensor frame
+  Quatd delta_q{1.0, 0.0, 0.0, 0.0};        ///< sensor frame
+  Vec3d magnetic_field{};                   ///< a.u., sensor frame
   std::uint32_t status_word = 0;
   std::uint8_t status_byte = 0;
   double temperature_degc = 0.0;
@@ -87,7 +92,8 @@ struct MtData2Message {
   std::array<double, 2> lat_lon_deg{};
   double altitude_ellipsoid_m = 0.0;
   Vec3d position_ecef_m{};
-  Vec3d velocity_xyz{};                  ///< m/s, output earth frame
+  Vec3d velocity_xyz{};  ///< m/s, output earth frame
+  GnssPvt gnss_pvt;      ///< GnssPvtData record (raw fields)
 
   /// Number format and source frame of the last float packet decoded (for diagnostics).
   NumberFormat number_format = NumberFormat::kFloat32;

@@ -25,8 +25,8 @@ inline constexpr double kFp1632Scale = 4294967296.0;  // 2^32
     case NumberFormat::kFp1632: {
       const auto frac = load_be<std::uint32_t>(buf, offset);
       const auto whole = load_be<std::int16_t>(buf, offset + 4);
-      const std::int64_t raw = static_cast<std::int64_t>(whole) * 4294967296LL +
-                               static_cast<std::int64_t>(frac);
+      const std::int64_t raw =
+          static_cast<std::int64_t>(whole) * 4294967296LL + static_cast<std::int64_t>(frac);
       return static_cast<double>(raw) / kFp1632Scale;
     }
     case NumberFormat::kFloat64:
@@ -61,8 +61,7 @@ inline void store_mtdata2_value(MutableByteSpan buf, std::size_t offset, NumberF
       return;
     case NumberFormat::kFp1220:
       store_be<std::int32_t>(
-          buf, offset,
-          static_cast<std::int32_t>(to_fixed(v, kFp1220Scale, INT32_MIN, INT32_MAX)));
+          buf, offset, static_cast<std::int32_t>(to_fixed(v, kFp1220Scale, INT32_MIN, INT32_MAX)));
       return;
     case NumberFormat::kFp1632: {
       constexpr std::int64_t kMax = (std::int64_t{1} << 47) - 1;

@@ -9,7 +9,7 @@ namespace lins::xsens {
 
 // ---- Framing (§3.2) ----
 inline constexpr std::uint8_t kPreamble = 0xFA;
-inline constexpr std::uint8_t kBusMaster = 0xFF;       ///< BID of a directly connected MTi
+inline constexpr std::uint8_t kBusMaster = 0xFF;  ///< BID of a directly connected MTi
 inline constexpr std::uint8_t kExtendedLengthMarker = 0xFF;
 inline constexpr std::size_t kStandardHeaderSize = 4;  ///< PRE BID MID LEN
 inline constexpr std::size_t kExtendedHeaderSize = 6;  ///< PRE BID MID 0xFF LENH LENL
@@ -42,7 +42,8 @@ inline constexpr std::uint8_t kWarning = 0x43;
 inline constexpr std::uint8_t kSetUtcTime = 0x60;
 inline constexpr std::uint8_t kReqEmts = 0x90;
 inline constexpr std::uint8_t kEmtsData = 0x91;
-inline constexpr std::uint8_t kSetOutputConfiguration = 0xC0;  ///< also ReqOutputConfiguration (no data)
+inline constexpr std::uint8_t kSetOutputConfiguration =
+    0xC0;  ///< also ReqOutputConfiguration (no data)
 inline constexpr std::uint8_t kOutputConfiguration = 0xC1;
 }  // namespace mid
 

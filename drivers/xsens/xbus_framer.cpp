@@ -23,10 +23,12 @@ void XbusFramer::push(ByteSpan data) noexcept {
   // Bytes of the previous chunk that next() has not pulled in yet are kept as far as they fit.
   while (!pending_.empty() && refill()) {
   }
-  stats_.garbage_bytes += pending_.size();
+  stats_.dropped_bytes += pending_.size();
   pending_ = data;
   stats_.bytes_in += data.size();
-  at_end_ = false;
+  if (!data.empty()) {
+    at_end_ = false;  // the stream goes on after all
+  }
 }
 
 bool XbusFramer::refill() noexcept {
@@ -55,8 +57,9 @@ void XbusFramer::skip_to_preamble() noexcept {
   }
   const void* p = std::memchr(buf_.get() + head_, kPreamble, avail);
   const std::size_t skip =
-      p == nullptr ? avail : static_cast<std::size_t>(static_cast<const std::uint8_t*>(p) -
-                                                      (buf_.get() + head_));
+      p == nullptr
+          ? avail
+          : static_cast<std::size_t>(static_cast<const std::uint8_t*>(p) - (buf_.get() + head_));
   stats_.garbage_bytes += skip;
   head_ += skip;
 }

@@ -37,6 +37,7 @@ struct XbusFramerStats {
   std::uint64_t resyncs = 0;           ///< candidates dropped (any reason), scan resumed at +1
   std::uint64_t garbage_bytes = 0;     ///< bytes skipped outside good frames
   std::uint64_t truncated_at_end = 0;  ///< incomplete candidates left when finish() was called
+  std::uint64_t dropped_bytes = 0;     ///< bytes lost because push() came before next() drained
 };
 
 class XbusFramer {
@@ -45,14 +46,16 @@ class XbusFramer {
 
   /// Hands the framer the next chunk of the stream (not copied until next() needs it: `data`
   /// must stay valid until next() has returned false). Bytes of an earlier chunk not yet
-  /// consumed by next() are kept.
+  /// pulled in by next() are kept as far as the buffer holds them; the rest is counted in
+  /// dropped_bytes (drain next() before pushing again to never lose any).
   void push(ByteSpan data) noexcept;
 
   /// The next good frame; false when more bytes are needed.
   [[nodiscard]] bool next(XbusFrame& out) noexcept;
 
   /// End of stream: afterwards next() no longer waits for incomplete candidates; each is
-  /// counted in truncated_at_end and scanning continues at the byte after its 0xFA.
+  /// counted in truncated_at_end and scanning continues at the byte after its 0xFA. A later
+  /// push() of non-empty data cancels it.
   void finish() noexcept { at_end_ = true; }
 
   /// push(data) then every frame to `on_frame(const XbusFrame&)`.

@@ -59,8 +59,8 @@ Expected<DeviceId, XbusMessageError> decode_device_id(ByteSpan payload) noexcept
     return Unexpected{payload.size() < 4 ? XbusMessageError::kTooShort
                                          : XbusMessageError::kBadLength};
   }
-  const std::uint64_t id = payload.size() == 4 ? load_be<std::uint32_t>(payload, 0)
-                                               : load_be<std::uint64_t>(payload, 0);
+  const std::uint64_t id =
+      payload.size() == 4 ? load_be<std::uint32_t>(payload, 0) : load_be<std::uint64_t>(payload, 0);
   return DeviceId{id, static_cast<std::uint8_t>(payload.size())};
 }
 
@@ -107,7 +107,8 @@ Expected<OutputConfiguration, XbusMessageError> decode_output_configuration(
   OutputConfiguration c;
   c.count = static_cast<std::uint8_t>(payload.size() / 4);
   for (std::size_t i = 0; i < c.count; ++i) {
-    c.entries[i] = {load_be<std::uint16_t>(payload, 4 * i), load_be<std::uint16_t>(payload, 4 * i + 2)};
+    c.entries[i] = {load_be<std::uint16_t>(payload, 4 * i),
+                    load_be<std::uint16_t>(payload, 4 * i + 2)};
   }
   return c;
 }

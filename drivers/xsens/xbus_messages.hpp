@@ -4,9 +4,9 @@
 #pragma once
 
 #include <array>
-#include <span>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string_view>
 
 #include "drivers/xsens/xbus_constants.hpp"

@@ -145,19 +145,27 @@ std::size_t write_empty(std::uint8_t mid, MutableByteSpan out) {
 }
 }  // namespace
 
-std::size_t write_go_to_config(MutableByteSpan out) { return write_empty(mid::kGoToConfig, out); }
+std::size_t write_go_to_config(MutableByteSpan out) {
+  return write_empty(mid::kGoToConfig, out);
+}
 std::size_t write_go_to_measurement(MutableByteSpan out) {
   return write_empty(mid::kGoToMeasurement, out);
 }
-std::size_t write_req_did(MutableByteSpan out) { return write_empty(mid::kReqDid, out); }
-std::size_t write_req_fw_rev(MutableByteSpan out) { return write_empty(mid::kReqFwRev, out); }
+std::size_t write_req_did(MutableByteSpan out) {
+  return write_empty(mid::kReqDid, out);
+}
+std::size_t write_req_fw_rev(MutableByteSpan out) {
+  return write_empty(mid::kReqFwRev, out);
+}
 std::size_t write_req_product_code(MutableByteSpan out) {
   return write_empty(mid::kReqProductCode, out);
 }
 std::size_t write_req_output_configuration(MutableByteSpan out) {
   return write_empty(mid::kSetOutputConfiguration, out);
 }
-std::size_t write_wake_up_ack(MutableByteSpan out) { return write_empty(mid::kWakeUpAck, out); }
+std::size_t write_wake_up_ack(MutableByteSpan out) {
+  return write_empty(mid::kWakeUpAck, out);
+}
 
 std::size_t write_output_configuration_payload(std::span<const OutputConfigEntry> entries,
                                                MutableByteSpan out) {

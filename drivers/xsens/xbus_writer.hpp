@@ -16,8 +16,8 @@ namespace lins::xsens {
 /// Size of the frame that carries `payload_size` data bytes (standard form up to 254 bytes,
 /// extended form from 255).
 [[nodiscard]] constexpr std::size_t xbus_frame_size(std::size_t payload_size) noexcept {
-  return payload_size + (payload_size <= kMaxStandardPayload ? kStandardHeaderSize
-                                                             : kExtendedHeaderSize) +
+  return payload_size +
+         (payload_size <= kMaxStandardPayload ? kStandardHeaderSize : kExtendedHeaderSize) +
          kChecksumSize;
 }
 

@@ -69,7 +69,9 @@ class MtiConfigurator {
   [[nodiscard]] bool failed() const noexcept { return state_ == ConfiguratorState::kFailed; }
   [[nodiscard]] ConfiguratorFailure failure() const noexcept { return failure_; }
   /// Human-readable reason of the failure (empty while not failed).
-  [[nodiscard]] std::string_view failure_reason() const noexcept { return {reason_.data(), reason_len_}; }
+  [[nodiscard]] std::string_view failure_reason() const noexcept {
+    return {reason_.data(), reason_len_};
+  }
   /// The output list the device acknowledged (valid once past kWaitOutputConfigAck).
   [[nodiscard]] const OutputConfiguration& applied() const noexcept { return applied_; }
   /// True when the device changed a requested rate (e.g. rounded it).
