@@ -10,7 +10,9 @@ namespace lins::sim {
 namespace {
 
 // Quintic smootherstep S(x) = 10x^3 - 15x^4 + 6x^5 and its integral from 0.
-double smootherstep(double x) noexcept { return x * x * x * (10.0 + x * (-15.0 + 6.0 * x)); }
+double smootherstep(double x) noexcept {
+  return x * x * x * (10.0 + x * (-15.0 + 6.0 * x));
+}
 double smootherstep_integral(double x) noexcept {
   return x * x * x * x * (2.5 + x * (-3.0 + x));
 }
@@ -145,7 +147,8 @@ PlanarState PlanarPath::at(double s) const noexcept {
   if (s >= length_) {
     const PathSegment& last = segments_.back();
     out.theta = segment_theta(last, length_);
-    out.p = nodes_.back().p + (s - length_) * Eigen::Vector2d(std::cos(out.theta), std::sin(out.theta));
+    out.p =
+        nodes_.back().p + (s - length_) * Eigen::Vector2d(std::cos(out.theta), std::sin(out.theta));
     return out;
   }
   s = std::max(s, 0.0);

@@ -77,8 +77,8 @@ double intersect_sphere(const Primitive& p, const Eigen::Vector3d& o, const Eige
 
 }  // namespace
 
-Primitive make_box(double cx, double cy, double hx, double hy, double zmin, double zmax,
-                   double yaw, std::uint16_t material) {
+Primitive make_box(double cx, double cy, double hx, double hy, double zmin, double zmax, double yaw,
+                   std::uint16_t material) {
   Primitive p;
   p.kind = PrimitiveKind::kBox;
   p.material = material;

@@ -18,6 +18,7 @@ enum class RngStream : std::uint64_t {
   kImuNoise = 4,
   kFaults = 5,
   kTiming = 6,
+  kBody = 7,
 };
 
 class SimRng {

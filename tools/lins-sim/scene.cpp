@@ -54,8 +54,10 @@ void Scene::build_index() {
     const Eigen::Vector4d f = footprint(p);
     const int x0 = std::max(0, static_cast<int>(std::floor((f[0] - grid_.x0) / grid_.cell)));
     const int y0 = std::max(0, static_cast<int>(std::floor((f[1] - grid_.y0) / grid_.cell)));
-    const int x1 = std::min(grid_.nx - 1, static_cast<int>(std::floor((f[2] - grid_.x0) / grid_.cell)));
-    const int y1 = std::min(grid_.ny - 1, static_cast<int>(std::floor((f[3] - grid_.y0) / grid_.cell)));
+    const int x1 =
+        std::min(grid_.nx - 1, static_cast<int>(std::floor((f[2] - grid_.x0) / grid_.cell)));
+    const int y1 =
+        std::min(grid_.ny - 1, static_cast<int>(std::floor((f[3] - grid_.y0) / grid_.cell)));
     for (int iy = y0; iy <= y1; ++iy) {
       for (int ix = x0; ix <= x1; ++ix) fn(cell_index(ix, iy));
     }
@@ -92,12 +94,12 @@ double Scene::ground_height(double x, double y) const noexcept {
 double Scene::ground_in_cell(int ix, int iy, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
                              double t0, double t1) const noexcept {
   const double zlo = o.z() + std::min(t0 * d.z(), t1 * d.z());
-  if (zlo > cell_max_height_[cell_index(ix, iy)]) return kNoHit;
+  if (zlo > static_cast<double>(cell_max_height_[cell_index(ix, iy)])) return kNoHit;
   const double h00 = vertex_height(ix, iy);
   const double a = vertex_height(ix + 1, iy) - h00;
   const double b = vertex_height(ix, iy + 1) - h00;
-  const double c = h00 - vertex_height(ix + 1, iy) - vertex_height(ix, iy + 1) +
-                   vertex_height(ix + 1, iy + 1);
+  const double c =
+      h00 - vertex_height(ix + 1, iy) - vertex_height(ix, iy + 1) + vertex_height(ix + 1, iy + 1);
   const double inv = 1.0 / grid_.cell;
   const double u0 = (o.x() + t0 * d.x() - grid_.x0) * inv - ix;
   const double v0 = (o.y() + t0 * d.y() - grid_.y0) * inv - iy;

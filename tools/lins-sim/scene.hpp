@@ -21,8 +21,8 @@ inline constexpr std::uint32_t kCeilingId = 0xFFFFFFFDU;
 inline constexpr std::uint32_t kNoId = 0xFFFFFFFFU;
 
 struct RayHit {
-  double t = kNoHit;           ///< distance along the unit direction, m
-  std::uint32_t id = kNoId;    ///< primitive index, kGroundId or kCeilingId
+  double t = kNoHit;         ///< distance along the unit direction, m
+  std::uint32_t id = kNoId;  ///< primitive index, kGroundId or kCeilingId
   Material material{};
   [[nodiscard]] bool hit() const noexcept { return id != kNoId; }
 };
@@ -48,8 +48,8 @@ class Scene {
 
   /// First surface hit by o + t d within (0, max_range]; primitives listed in `ignore` are
   /// transparent (used to continue a ray through foliage).
-  [[nodiscard]] RayHit raycast(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
-                               double max_range, std::span<const std::uint32_t> ignore = {}) const;
+  [[nodiscard]] RayHit raycast(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double max_range,
+                               std::span<const std::uint32_t> ignore = {}) const;
 
   [[nodiscard]] double ground_height(double x, double y) const noexcept;
   [[nodiscard]] const std::string& name() const noexcept { return name_; }
@@ -63,7 +63,8 @@ class Scene {
                     static_cast<std::size_t>(ix)];
   }
   [[nodiscard]] double ground_in_cell(int ix, int iy, const Eigen::Vector3d& o,
-                                      const Eigen::Vector3d& d, double t0, double t1) const noexcept;
+                                      const Eigen::Vector3d& d, double t0,
+                                      double t1) const noexcept;
   [[nodiscard]] std::size_t cell_index(int ix, int iy) const noexcept {
     return static_cast<std::size_t>(iy) * static_cast<std::size_t>(grid_.nx) +
            static_cast<std::size_t>(ix);

@@ -8,8 +8,12 @@
 namespace lins::sim {
 namespace {
 
-double smootherstep(double x) noexcept { return x * x * x * (10.0 + x * (-15.0 + 6.0 * x)); }
-double smootherstep_rate(double x) noexcept { return 30.0 * x * x * (1.0 - x) * (1.0 - x); }
+double smootherstep(double x) noexcept {
+  return x * x * x * (10.0 + x * (-15.0 + 6.0 * x));
+}
+double smootherstep_rate(double x) noexcept {
+  return 30.0 * x * x * (1.0 - x) * (1.0 - x);
+}
 double smootherstep_integral(double x) noexcept {
   return x * x * x * x * (2.5 + x * (-3.0 + x));
 }

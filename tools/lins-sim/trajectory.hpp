@@ -24,13 +24,13 @@ struct VehicleBody {
 };
 
 struct TrajectoryState {
-  Eigen::Vector3d p = Eigen::Vector3d::Zero();      ///< position in the map, m
-  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();  ///< body -> map rotation
-  Eigen::Vector3d v = Eigen::Vector3d::Zero();      ///< velocity in the map, m/s
-  Eigen::Vector3d a = Eigen::Vector3d::Zero();      ///< acceleration in the map, m/s^2
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();           ///< position in the map, m
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();       ///< body -> map rotation
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();           ///< velocity in the map, m/s
+  Eigen::Vector3d a = Eigen::Vector3d::Zero();           ///< acceleration in the map, m/s^2
   Eigen::Vector3d omega_body = Eigen::Vector3d::Zero();  ///< angular rate in the body, rad/s
-  Eigen::Vector3d euler = Eigen::Vector3d::Zero();  ///< roll, pitch, yaw (R = Rz Ry Rx), rad
-  double s = 0.0;                                   ///< arc length, m
+  Eigen::Vector3d euler = Eigen::Vector3d::Zero();       ///< roll, pitch, yaw (R = Rz Ry Rx), rad
+  double s = 0.0;                                        ///< arc length, m
 
   /// What an ideal accelerometer measures: R^T (a - g), g = (0, 0, -kGravity).
   [[nodiscard]] Eigen::Vector3d specific_force() const {

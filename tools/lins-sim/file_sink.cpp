@@ -1,0 +1,68 @@
+#include "tools/lins-sim/file_sink.hpp"
+
+#include <Eigen/Geometry>
+#include <cinttypes>
+#include <stdexcept>
+
+namespace lins::sim {
+namespace {
+
+std::FILE* open_or_throw(const std::filesystem::path& p) {
+  std::FILE* f = std::fopen(p.c_str(), "wb");
+  if (f == nullptr) throw std::runtime_error("cannot create '" + p.string() + "'");
+  return f;
+}
+
+}  // namespace
+
+FileSink::FileSink(const std::filesystem::path& dir) : dir_(dir) {
+  std::filesystem::create_directories(dir);
+  pcap_ = std::make_unique<io::PcapWriter>(dir / "lidar.pcap");
+  xlog_ = std::make_unique<io::XlogWriter>(dir / "imu.xlog");
+  mtb_ = open_or_throw(dir / "imu.mtb");
+  gt_ = open_or_throw(dir / "groundtruth.tum");
+  std::fprintf(gt_, "# lins-sim ground truth: time x y z qx qy qz qw (IMU body in world)\n");
+}
+
+FileSink::~FileSink() {
+  if (mtb_ != nullptr) std::fclose(mtb_);
+  if (gt_ != nullptr) std::fclose(gt_);
+}
+
+void FileSink::on_datagram(const Datagram& d) {
+  if (!pcap_->write_udp(d.receive_time, d.src_ip, d.src_port, d.dst_ip, d.dst_port,
+                        ByteSpan(d.bytes.data(), d.size))) {
+    write_failed_ = true;
+  }
+}
+
+void FileSink::on_imu(const ImuFrame& f) {
+  if (!have_origin_) {
+    origin_ = f.truth.p;
+    have_origin_ = true;
+  }
+  const Eigen::Vector3d p = f.truth.p - origin_;
+  const Eigen::Quaterniond q(f.truth.R);
+  std::fprintf(gt_, "%" PRId64 ".%09" PRId64 " %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n",
+               f.sample_time / kNsPerSec, f.sample_time % kNsPerSec, p.x(), p.y(), p.z(), q.x(),
+               q.y(), q.z(), q.w());
+  if (f.dropped) return;
+  if (std::fwrite(f.bytes.data(), 1, f.size, mtb_) != f.size) write_failed_ = true;
+  if (!xlog_->write(f.receive_time, ByteSpan(f.bytes.data(), f.size))) write_failed_ = true;
+}
+
+void FileSink::close() {
+  pcap_->flush();
+  xlog_->flush();
+  const bool mtb_bad = std::fclose(mtb_) != 0;
+  const bool gt_bad = std::fclose(gt_) != 0;
+  mtb_ = nullptr;
+  gt_ = nullptr;
+  pcap_.reset();
+  xlog_.reset();
+  if (write_failed_ || mtb_bad || gt_bad) {
+    throw std::runtime_error("writing the outputs in '" + dir_.string() + "' failed");
+  }
+}
+
+}  // namespace lins::sim

@@ -1,0 +1,183 @@
+// lins-sim --scene city|port|park|forest|parking --seconds S --seed N --out DIR
+//          [--lidar vlp16|rs16] [--imu-rate 100|200|400] [--return strongest|dual] [--live]
+// Writes synthetic sensor data with ground truth (docs/simulator.md).
+#include <boost/program_options.hpp>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tools/lins-sim/file_sink.hpp"
+#include "tools/lins-sim/live_sink.hpp"
+#include "tools/lins-sim/metadata.hpp"
+#include "tools/lins-sim/simulator.hpp"
+
+namespace po = boost::program_options;
+using lins::sim::SimOptions;
+
+namespace {
+
+Eigen::Vector3d parse_vec3(const std::string& text, const char* what) {
+  std::stringstream ss(text);
+  Eigen::Vector3d v;
+  char c1 = 0;
+  char c2 = 0;
+  if (!(ss >> v.x() >> c1 >> v.y() >> c2 >> v.z()) || c1 != ',' || c2 != ',') {
+    throw std::invalid_argument(std::string("--") + what + " wants x,y,z");
+  }
+  return v;
+}
+
+// The command line without the output directory, so meta.json does not depend on it.
+std::string recorded_command(int argc, char** argv) {
+  std::string s = "lins-sim";
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--out") {
+      ++i;
+      continue;
+    }
+    if (a.rfind("--out=", 0) == 0) continue;
+    s += " " + a;
+  }
+  return s;
+}
+
+SimOptions to_options(const po::variables_map& vm) {
+  SimOptions o;
+  o.scene = lins::sim::parse_scene_kind(vm["scene"].as<std::string>());
+  o.seconds = vm["seconds"].as<double>();
+  if (!(o.seconds > 0.0 && o.seconds <= 3600.0))
+    throw std::invalid_argument("--seconds in (0, 3600]");
+  o.seed = vm["seed"].as<std::uint64_t>();
+  const std::string lidar = vm["lidar"].as<std::string>();
+  if (lidar == "vlp16") {
+    o.lidar = lins::LidarModel::kVlp16;
+  } else if (lidar == "rs16") {
+    o.lidar = lins::LidarModel::kRs16;
+  } else {
+    throw std::invalid_argument("--lidar vlp16|rs16");
+  }
+  const std::string ret = vm["return"].as<std::string>();
+  if (ret != "strongest" && ret != "dual") throw std::invalid_argument("--return strongest|dual");
+  o.dual_return = ret == "dual";
+  o.imu_rate_hz = vm["imu-rate"].as<double>();
+  if (o.imu_rate_hz != 100.0 && o.imu_rate_hz != 200.0 && o.imu_rate_hz != 400.0) {
+    throw std::invalid_argument("--imu-rate 100|200|400");
+  }
+  o.start_time = vm["start-utc"].as<std::int64_t>() * lins::kNsPerSec;
+  o.lidar_in_imu_translation = parse_vec3(vm["extrinsic-xyz"].as<std::string>(), "extrinsic-xyz");
+  o.lidar_in_imu_rpy_deg =
+      parse_vec3(vm["extrinsic-rpy-deg"].as<std::string>(), "extrinsic-rpy-deg");
+  o.lidar_noise = vm.count("no-lidar-noise") == 0U;
+  o.imu_noise = vm.count("no-imu-noise") == 0U;
+  o.faults.packet_loss = vm["packet-loss"].as<double>();
+  if (o.faults.packet_loss < 0.0 || o.faults.packet_loss > 1.0) {
+    throw std::invalid_argument("--packet-loss in [0, 1]");
+  }
+  for (const auto& s : vm["lidar-blackout"].as<std::vector<std::string>>()) {
+    o.faults.lidar_blackouts.push_back(lins::sim::parse_interval(s));
+  }
+  for (const auto& s : vm["imu-gap"].as<std::vector<std::string>>()) {
+    o.faults.imu_gaps.push_back(lins::sim::parse_interval(s));
+  }
+  o.faults.corrupt_lidar_packets = vm["corrupt-lidar"].as<std::uint32_t>();
+  o.faults.corrupt_imu_frames = vm["corrupt-imu"].as<std::uint32_t>();
+  return o;
+}
+
+void print_summary(const SimOptions& o, const lins::sim::SimSummary& s, const std::string& out) {
+  std::printf("lins-sim: %s, %.1f s, seed %llu -> %s\n",
+              lins::sim::scene_kind_name(o.scene).c_str(), o.seconds,
+              static_cast<unsigned long long>(o.seed), out.c_str());
+  std::printf("  lidar: %llu data + %llu aux packets, %llu rays, %llu returns\n",
+              static_cast<unsigned long long>(s.lidar.data_packets_sent),
+              static_cast<unsigned long long>(s.lidar.aux_packets_sent),
+              static_cast<unsigned long long>(s.rays),
+              static_cast<unsigned long long>(s.lidar.returns));
+  std::printf("  imu: %llu samples (%llu frames sent)\n",
+              static_cast<unsigned long long>(s.imu_samples),
+              static_cast<unsigned long long>(s.imu_frames_sent));
+  std::printf("  trajectory: %.1f m, max %.1f m/s, end %.1f m from start (closest return %.1f m)\n",
+              s.distance_m, s.max_speed_mps, s.start_end_distance_m, s.closest_return_m);
+  std::printf("  scene: %zu primitives; simulated in %.2f s wall (%.2fx real time)\n", s.primitives,
+              s.wall_seconds, o.seconds / std::max(s.wall_seconds, 1e-9));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  po::options_description opts("lins-sim options");
+  opts.add_options()("help,h", "show this help")("scene", po::value<std::string>()->required(),
+                                                 "city | port | park | forest | parking")(
+      "seconds", po::value<double>()->required(), "duration, s")(
+      "seed", po::value<std::uint64_t>()->default_value(1), "random seed")(
+      "out", po::value<std::string>(), "output directory (not needed with --live)")(
+      "lidar", po::value<std::string>()->default_value("vlp16"), "vlp16 | rs16")(
+      "imu-rate", po::value<double>()->default_value(400.0), "100 | 200 | 400 Hz")(
+      "return", po::value<std::string>()->default_value("strongest"), "strongest | dual")(
+      "start-utc",
+      po::value<std::int64_t>()->default_value(lins::sim::kDefaultStartTime / lins::kNsPerSec),
+      "start time, UNIX seconds (UTC)")("extrinsic-xyz",
+                                        po::value<std::string>()->default_value("0.3,-0.1,0.8"),
+                                        "lidar origin in the IMU frame, m")(
+      "extrinsic-rpy-deg", po::value<std::string>()->default_value("1.5,-2,3"),
+      "lidar-to-IMU roll,pitch,yaw, deg (R = Rz Ry Rx)")("no-lidar-noise",
+                                                         "no range noise and no random dropouts")(
+      "no-imu-noise", "no IMU noise and no biases")("packet-loss",
+                                                    po::value<double>()->default_value(0.0),
+                                                    "fault: lidar packet loss probability")(
+      "lidar-blackout", po::value<std::vector<std::string>>()->default_value({}, ""),
+      "fault: START:DURATION s without lidar packets (repeatable)")(
+      "imu-gap", po::value<std::vector<std::string>>()->default_value({}, ""),
+      "fault: START:DURATION s without IMU frames (repeatable)")(
+      "corrupt-lidar", po::value<std::uint32_t>()->default_value(0),
+      "fault: data packets with a flipped byte")("corrupt-imu",
+                                                 po::value<std::uint32_t>()->default_value(0),
+                                                 "fault: IMU frames with a flipped byte")(
+      "live", "play in real time: lidar to UDP on loopback, IMU into a pseudo-terminal")(
+      "live-lidar-port", po::value<std::uint16_t>()->default_value(2368),
+      "--live: UDP port on 127.0.0.1 for data packets (aux packets go to their usual port offset)")(
+      "live-speed", po::value<double>()->default_value(1.0), "--live: playback speed factor");
+  po::variables_map vm;
+  SimOptions options;
+  try {
+    po::store(po::parse_command_line(argc, argv, opts), vm);
+    if (vm.count("help") != 0U) {
+      std::cout << opts << '\n';
+      return 0;
+    }
+    po::notify(vm);
+    options = to_options(vm);
+    if (vm.count("live") == 0U && vm.count("out") == 0U)
+      throw std::invalid_argument("--out DIR is required");
+  } catch (const std::exception& e) {
+    std::cerr << "lins-sim: " << e.what() << "\n" << opts << '\n';
+    return 1;
+  }
+  options.command_line = recorded_command(argc, argv);
+  try {
+    if (vm.count("live") != 0U) {
+      lins::sim::LiveSink sink(vm["live-lidar-port"].as<std::uint16_t>(),
+                               vm["live-speed"].as<double>(), options);
+      std::printf("lins-sim: IMU pseudo-terminal %s, lidar UDP 127.0.0.1:%u\n",
+                  sink.pty_path().c_str(),
+                  static_cast<unsigned>(vm["live-lidar-port"].as<std::uint16_t>()));
+      std::fflush(stdout);
+      const auto summary = lins::sim::run_simulation(options, sink);
+      print_summary(options, summary, "live");
+      return 0;
+    }
+    const std::string out = vm["out"].as<std::string>();
+    lins::sim::FileSink sink(out);
+    const auto summary = lins::sim::run_simulation(options, sink);
+    sink.close();
+    lins::sim::write_metadata(out, options, summary);
+    print_summary(options, summary, out);
+  } catch (const std::exception& e) {
+    std::cerr << "lins-sim: " << e.what() << '\n';
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,256 @@
+#include "tools/lins-sim/metadata.hpp"
+
+#include <Eigen/Geometry>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include "tools/lins-sim/json_writer.hpp"
+
+namespace lins::sim {
+namespace {
+
+std::string fmt(double v) {
+  return json_number(v);
+}
+
+std::vector<double> vec(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
+
+std::vector<double> quat_xyzw(const Eigen::Isometry3d& t) {
+  const Eigen::Quaterniond q(t.linear());
+  return {q.x(), q.y(), q.z(), q.w()};
+}
+
+// Consecutive indices collapse into ranges: [first, last] with their first time.
+void write_ranges(JsonWriter& j, std::string_view key, const std::vector<DroppedRecord>& recs,
+                  bool with_counter) {
+  j.begin_array(key);
+  std::size_t i = 0;
+  while (i < recs.size()) {
+    std::size_t k = i;
+    while (k + 1 < recs.size() && recs[k + 1].index == recs[k].index + 1) ++k;
+    j.begin_object()
+        .value("first_index", recs[i].index)
+        .value("last_index", recs[k].index)
+        .value("count", static_cast<std::uint64_t>(k - i + 1))
+        .value("first_time_ns", static_cast<std::int64_t>(recs[i].time))
+        .value("last_time_ns", static_cast<std::int64_t>(recs[k].time));
+    if (with_counter) {
+      j.value("first_packet_counter", recs[i].counter)
+          .value("last_packet_counter", recs[k].counter);
+    }
+    j.end_object();
+    i = k + 1;
+  }
+  j.end_array();
+}
+
+void write_corruptions(JsonWriter& j, std::string_view key, const std::vector<CorruptedByte>& cs,
+                       bool file_offset) {
+  j.begin_array(key);
+  for (const CorruptedByte& c : cs) {
+    j.begin_object()
+        .value("index", c.index)
+        .value("time_ns", static_cast<std::int64_t>(c.time))
+        .value("offset", c.offset)
+        .value("before", static_cast<unsigned>(c.before))
+        .value("after", static_cast<unsigned>(c.after));
+    if (file_offset) j.value("file_offset", c.file_offset);
+    j.end_object();
+  }
+  j.end_array();
+}
+
+void write_faults(JsonWriter& j, const SimOptions& o, const FaultLog& f) {
+  j.begin_object("faults");
+  j.begin_object("options").value("packet_loss", o.faults.packet_loss);
+  j.begin_array("lidar_blackouts");
+  for (const auto& iv : o.faults.lidar_blackouts) {
+    j.begin_object().value("start_s", iv.start_s).value("duration_s", iv.duration_s).end_object();
+  }
+  j.end_array().begin_array("imu_gaps");
+  for (const auto& iv : o.faults.imu_gaps) {
+    j.begin_object().value("start_s", iv.start_s).value("duration_s", iv.duration_s).end_object();
+  }
+  j.end_array()
+      .value("corrupt_lidar_packets", o.faults.corrupt_lidar_packets)
+      .value("corrupt_imu_frames", o.faults.corrupt_imu_frames)
+      .end_object();
+  j.begin_array("lost_packets");
+  for (const auto& r : f.lost_packets) {
+    j.begin_object()
+        .value("index", r.index)
+        .value("time_ns", static_cast<std::int64_t>(r.time))
+        .end_object();
+  }
+  j.end_array();
+  write_ranges(j, "blackout_packets", f.blackout_packets, false);
+  j.value("blackout_aux_packets", f.blackout_aux_packets);
+  write_ranges(j, "imu_dropped", f.imu_dropped, true);
+  j.value("imu_dropped_total", static_cast<std::uint64_t>(f.imu_dropped.size()));
+  write_corruptions(j, "lidar_corruptions", f.lidar_corruptions, false);
+  write_corruptions(j, "imu_corruptions", f.imu_corruptions, true);
+  j.end_object();
+}
+
+}  // namespace
+
+std::string lidar_model_name(LidarModel m) {
+  switch (m) {
+    case LidarModel::kVlp16:
+      return "vlp16";
+    case LidarModel::kVlp16HiRes:
+      return "vlp16_hires";
+    case LidarModel::kRs16:
+      return "rs16";
+  }
+  return "vlp16";
+}
+
+std::string ipv4_string(std::uint32_t ip) {
+  char buf[20];
+  std::snprintf(buf, sizeof buf, "%u.%u.%u.%u", ip >> 24U, (ip >> 16U) & 0xFFU, (ip >> 8U) & 0xFFU,
+                ip & 0xFFU);
+  return buf;
+}
+
+std::string make_config_yaml(const SimOptions& o) {
+  const LidarSensorSpec spec = o.lidar_spec();
+  const ImuNoiseModel n = o.imu_noise_model();
+  const Eigen::Isometry3d ext = o.lidar_in_imu();
+  const auto q = quat_xyzw(ext);
+  const Eigen::Vector3d t = ext.translation();
+  std::string y =
+      "# linsd configuration written by lins-sim: the simulated sensors' true\n"
+      "# extrinsic and noise. Replay: linsd replay -c config.yaml --lidar lidar.pcap"
+      " --imu imu.xlog --out DIR\n";
+  y += "lidar:\n  model: " + lidar_model_name(spec.model) + "\n";
+  y += "  port: " + std::to_string(spec.data_port) + "\n";
+  y += "  aux_port: " + std::to_string(spec.aux_port) + "\n";
+  y += "  sensor_address: \"" + ipv4_string(spec.sensor_ip) + "\"\n";
+  y += "  min_range: " + fmt(spec.min_range_m) + "\n";
+  y += "  max_range: " + fmt(spec.max_range_m + 30.0) + "\n";
+  if (spec.model == LidarModel::kRs16) {
+    y += "  rs16_distance_resolution: " + fmt(spec.distance_unit_m) + "\n";
+  }
+  y += "imu:\n  device: \"/dev/null\"\n";
+  y += "  baud: " + std::to_string(o.imu_baud()) + "\n";
+  y += "  rate_hz: " + fmt(o.imu_rate_hz) + "\n";
+  y += "  configure_device: false\n";
+  y += "  noise:\n";
+  y += "    accel_density: " + fmt(n.accel_density) + "\n";
+  y += "    gyro_density: " + fmt(n.gyro_density) + "\n";
+  y += "    accel_bias_walk: " + fmt(n.accel_bias_walk) + "\n";
+  y += "    gyro_bias_walk: " + fmt(n.gyro_bias_walk) + "\n";
+  y += "extrinsic:\n  lidar_in_imu:\n";
+  y += "    translation: [" + fmt(t.x()) + ", " + fmt(t.y()) + ", " + fmt(t.z()) + "]\n";
+  y += "    quaternion: [" + fmt(q[0]) + ", " + fmt(q[1]) + ", " + fmt(q[2]) + ", " + fmt(q[3]) +
+       "]\n";
+  return y;
+}
+
+std::string make_meta_json(const SimOptions& o, const SimSummary& s) {
+  const LidarSensorSpec spec = o.lidar_spec();
+  const ImuNoiseModel n = o.imu_noise_model();
+  JsonWriter j;
+  j.begin_object()
+      .value("generator", "lins-sim")
+      .value("format_version", 1)
+      .value("command", o.command_line)
+      .value("scene", scene_kind_name(o.scene))
+      .value("seed", o.seed)
+      .value("seconds", o.seconds)
+      .value("start_time_ns", static_cast<std::int64_t>(o.start_time))
+      .value("end_time_ns", static_cast<std::int64_t>(o.start_time + from_seconds(o.seconds)))
+      .value("clock", "all sensor clocks GPS-locked to UTC; pcap/xlog stamps are receive times");
+  j.begin_object("world")
+      .value("frame", "gravity-aligned, z up, origin at the first IMU pose; yaw 0 = first heading")
+      .array("first_pose_in_map", vec(s.first_position))
+      .value("gravity_mps2", kGravity)
+      .value("earth_rotation", false)
+      .end_object();
+  j.begin_object("trajectory")
+      .value("distance_m", s.distance_m)
+      .value("max_speed_mps", s.max_speed_mps)
+      .value("rest_s", route_spec(o.scene).style.rest_s)
+      .value("loop_length_m", s.loop_length_m)
+      .value("laps_planned", s.laps)
+      .value("end_to_start_m", s.start_end_distance_m)
+      .value("closest_return_to_start_m", s.closest_return_m)
+      .end_object();
+  j.begin_object("lidar")
+      .value("model", lidar_model_name(spec.model))
+      .value("return_mode", spec.dual ? "dual" : "strongest")
+      .value("rpm", spec.rpm)
+      .value("packet_period_ns", static_cast<std::int64_t>(spec.packet_period_ns()))
+      .value("sensor_ip", ipv4_string(spec.sensor_ip))
+      .value("host_ip", ipv4_string(spec.host_ip))
+      .value("data_port", static_cast<unsigned>(spec.data_port))
+      .value("aux_port", static_cast<unsigned>(spec.aux_port))
+      .value("distance_unit_m", spec.distance_unit_m)
+      .value("range_sigma_m", spec.range_sigma_m)
+      .value("dropout_probability", spec.dropout_probability)
+      .value("min_range_m", spec.min_range_m)
+      .value("max_range_m", spec.max_range_m)
+      .value("data_packets_sent", s.lidar.data_packets_sent)
+      .value("aux_packets_sent", s.lidar.aux_packets_sent)
+      .value("rays_cast", s.rays)
+      .value("returns_sent", s.lidar.returns)
+      .end_object();
+  j.begin_object("imu")
+      .value("device", "MTi-G-710 class")
+      .value("rate_hz", o.imu_rate_hz)
+      .value("baud", static_cast<std::uint64_t>(o.imu_baud()))
+      .value("first_packet_counter", static_cast<unsigned>(kFirstPacketCounter))
+      .value("sample_time_fine_at_start",
+             static_cast<std::uint64_t>(kDeviceUptimeAtStart / 100'000))
+      .value("status_word", static_cast<std::uint64_t>(kStatusWord))
+      .value("samples", s.imu_samples)
+      .value("frames_sent", s.imu_frames_sent);
+  j.begin_object("noise")
+      .value("accel_density", n.accel_density)
+      .value("gyro_density", n.gyro_density)
+      .value("accel_bias_walk", n.accel_bias_walk)
+      .value("gyro_bias_walk", n.gyro_bias_walk)
+      .value("accel_bias_initial_sigma", n.accel_bias_initial)
+      .value("gyro_bias_initial_sigma", n.gyro_bias_initial)
+      .end_object();
+  j.array("accel_bias_initial", vec(s.accel_bias0))
+      .array("gyro_bias_initial", vec(s.gyro_bias0))
+      .array("accel_bias_final", vec(s.accel_bias_end))
+      .array("gyro_bias_final", vec(s.gyro_bias_end))
+      .end_object();
+  j.begin_object("extrinsic")
+      .begin_object("lidar_in_imu")
+      .array("translation", vec(o.lidar_in_imu_translation))
+      .array("quaternion_xyzw", quat_xyzw(o.lidar_in_imu()))
+      .array("rpy_deg", vec(o.lidar_in_imu_rpy_deg))
+      .end_object()
+      .end_object();
+  j.begin_object("scene")
+      .value("primitives", static_cast<std::uint64_t>(s.primitives))
+      .end_object();
+  write_faults(j, o, s.faults);
+  j.begin_array("files");
+  for (const char* f :
+       {"lidar.pcap", "imu.mtb", "imu.xlog", "groundtruth.tum", "config.yaml", "meta.json"}) {
+    j.value("", f);
+  }
+  j.end_array();
+  j.end_object();
+  return j.str();
+}
+
+void write_metadata(const std::filesystem::path& dir, const SimOptions& o, const SimSummary& s) {
+  const std::pair<const char*, std::string> files[] = {{"config.yaml", make_config_yaml(o)},
+                                                       {"meta.json", make_meta_json(o, s)}};
+  for (const auto& [name, text] : files) {
+    std::ofstream out(dir / name);
+    out << text;
+    if (!out) throw std::runtime_error("cannot write '" + (dir / name).string() + "'");
+  }
+}
+
+}  // namespace lins::sim

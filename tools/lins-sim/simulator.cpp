@@ -1,0 +1,116 @@
+#include "tools/lins-sim/simulator.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "tools/lins-sim/lidar_scanner.hpp"
+#include "tools/lins-sim/sim_world.hpp"
+
+namespace lins::sim {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+void track_motion(const ImuFrame& f, double t, SimSummary& s, Eigen::Vector3d& prev) {
+  if (f.index == 0) {
+    s.first_position = f.truth.p;
+    s.closest_return_m = 1e18;
+  } else {
+    s.distance_m += (f.truth.p - prev).norm();
+  }
+  prev = f.truth.p;
+  s.max_speed_mps = std::max(s.max_speed_mps, f.truth.v.norm());
+  s.start_end_distance_m = (f.truth.p - s.first_position).norm();
+  if (t > 20.0) s.closest_return_m = std::min(s.closest_return_m, s.start_end_distance_m);
+}
+
+}  // namespace
+
+Eigen::Isometry3d SimOptions::lidar_in_imu() const {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = (Eigen::AngleAxisd(lidar_in_imu_rpy_deg.z() * kDeg, Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(lidar_in_imu_rpy_deg.y() * kDeg, Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(lidar_in_imu_rpy_deg.x() * kDeg, Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  t.translation() = lidar_in_imu_translation;
+  return t;
+}
+
+LidarSensorSpec SimOptions::lidar_spec() const {
+  LidarSensorSpec s = lidar == LidarModel::kRs16 ? rs16_spec(dual_return) : vlp16_spec(dual_return);
+  if (!lidar_noise) {
+    s.range_sigma_m = 0.0;
+    s.dropout_probability = 0.0;
+  }
+  return s;
+}
+
+ImuNoiseModel SimOptions::imu_noise_model() const {
+  ImuNoiseModel n;
+  if (!imu_noise) n = ImuNoiseModel{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  return n;
+}
+
+std::uint32_t SimOptions::imu_baud() const {
+  // A frame is 69 bytes (10 bits each on the wire); keep the link below 70 % load.
+  for (const std::uint32_t baud : {115'200U, 230'400U, 460'800U, 921'600U}) {
+    if (imu_rate_hz * 69.0 * 10.0 < 0.7 * baud) return baud;
+  }
+  return 2'000'000U;
+}
+
+SimSummary run_simulation(const SimOptions& o, SimSink& sink) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  SimSummary summary;
+  SimWorld world = make_world(o.scene, o.seed, o.seconds);
+  summary.primitives = world.scene->primitive_count();
+  summary.laps = world.laps;
+  summary.loop_length_m = loop_length(world.route);
+  const TimeNs end = o.start_time + from_seconds(o.seconds);
+  const LidarSensorSpec spec = o.lidar_spec();
+  LidarScanner scanner(spec, *world.scene, *world.trajectory, o.lidar_in_imu(), o.start_time,
+                       o.seed);
+  ImuModel imu(o.imu_noise_model(), o.imu_rate_hz, o.seed);
+  summary.accel_bias0 = imu.initial_accel_bias();
+  summary.gyro_bias0 = imu.initial_gyro_bias();
+
+  const auto period = static_cast<TimeNs>(spec.packet_period_ns());
+  const auto imu_period = static_cast<TimeNs>(std::llround(1e9 / o.imu_rate_hz));
+  const FaultPlan plan(
+      o.faults, o.seed, static_cast<std::uint64_t>((end - o.start_time) / period),
+      static_cast<std::uint64_t>((end - o.start_time + imu_period - 1) / imu_period));
+  LidarStream lidar(scanner, *world.trajectory, o.start_time, end, plan, summary.faults, o.seed);
+  ImuStream imu_stream(imu, *world.trajectory, o.imu_rate_hz, o.imu_baud(), o.start_time, end, plan,
+                       summary.faults, o.seed);
+
+  Datagram dgram;
+  ImuFrame frame;
+  bool have_d = lidar.next(dgram);
+  bool have_i = imu_stream.next(frame);
+  Eigen::Vector3d prev = Eigen::Vector3d::Zero();
+  while (have_d || have_i) {
+    const TimeNs ti = frame.dropped ? frame.sample_time : frame.receive_time;
+    if (have_i && (!have_d || ti <= dgram.receive_time)) {
+      track_motion(frame, to_seconds(frame.sample_time - o.start_time), summary, prev);
+      summary.accel_bias_end = frame.reading.accel_bias;
+      summary.gyro_bias_end = frame.reading.gyro_bias;
+      ++summary.imu_samples;
+      if (!frame.dropped) ++summary.imu_frames_sent;
+      sink.on_imu(frame);
+      have_i = imu_stream.next(frame);
+    } else {
+      sink.on_datagram(dgram);
+      have_d = lidar.next(dgram);
+    }
+  }
+  if (summary.closest_return_m > 1e17) summary.closest_return_m = summary.start_end_distance_m;
+  summary.lidar = lidar.stats();
+  summary.rays = scanner.rays_cast();
+  summary.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return summary;
+}
+
+}  // namespace lins::sim
