@@ -25,10 +25,11 @@ std::uint32_t columns_from(const LidarGeometry& g, const FeatureParams& p) {
 FeatureExtractor::FeatureExtractor(const LidarGeometry& geometry, const FeatureParams& params,
                                    std::size_t max_scan_points)
     : params_(params),
+      max_points_(max_scan_points),
       rows_(geometry.rings),
       cols_(columns_from(geometry, params)),
-      less_flat_candidates_(max_scan_points),
-      downsampler_(max_scan_points) {
+      less_flat_candidates_(static_cast<std::size_t>(rows_) * cols_),
+      downsampler_(static_cast<std::size_t>(rows_) * cols_) {
   if (rows_ < 2 || rows_ > LidarGeometry::kMaxRings || cols_ < 16 || cols_ > 65535) {
     throw std::invalid_argument("FeatureExtractor: bad ring or column count");
   }
@@ -64,7 +65,7 @@ FeatureExtractor::FeatureExtractor(const LidarGeometry& geometry, const FeatureP
   curvature_.assign(cells, 0.F);
   picked_.assign(cells, 0);
   kind_.assign(cells, 0);
-  sort_keys_.assign(cells, 0);
+  sort_keys_.assign(2 * cells, 0);
 }
 
 std::size_t FeatureExtractor::max_edges() const noexcept {
@@ -81,7 +82,8 @@ void FeatureExtractor::project(std::span<const LidarPoint> points) {
   std::fill(ground_.begin(), ground_.end(), std::uint8_t{0});
   const float min_r2 = params_.min_range * params_.min_range;
   const float max_r2 = params_.max_range * params_.max_range;
-  for (std::size_t i = 0; i < points.size(); ++i) {
+  const std::size_t n = std::min(points.size(), max_points_);
+  for (std::size_t i = 0; i < n; ++i) {
     const LidarPoint& p = points[i];
     if (p.ring >= rows_ || p.azimuth_cdeg >= 36000) continue;
     const float r2 = p.x * p.x + p.y * p.y + p.z * p.z;
@@ -107,10 +109,9 @@ void FeatureExtractor::mark_ground(std::span<const LidarPoint> points) {
       const float dx = b.x - a.x, dy = b.y - a.y, dz = b.z - a.z;
       const float horizontal = std::sqrt(dx * dx + dy * dy);
       // |atan2(dz, horizontal) - mount| <= slope; without a mount angle as a tangent compare.
-      const bool flat = mount_rad_ == 0.F
-                            ? std::fabs(dz) <= tan_ground_slope_ * horizontal
-                            : std::fabs(std::atan2(dz, horizontal) - mount_rad_) <=
-                                  max_ground_slope_rad_;
+      const bool flat = mount_rad_ == 0.F ? std::fabs(dz) <= tan_ground_slope_ * horizontal
+                                          : std::fabs(std::atan2(dz, horizontal) - mount_rad_) <=
+                                                max_ground_slope_rad_;
       if (flat) {
         ground_[lo] = 1;
         ground_[hi] = 1;

@@ -33,7 +33,8 @@ void FeatureExtractor::reject_unreliable() {
     const auto ui = static_cast<std::size_t>(i);
     const float d1 = seg_[ui].range;
     const float d2 = seg_[ui + 1].range;
-    const int col_diff = std::abs(static_cast<int>(seg_[ui + 1].col) - static_cast<int>(seg_[ui].col));
+    const int col_diff =
+        std::abs(static_cast<int>(seg_[ui + 1].col) - static_cast<int>(seg_[ui].col));
     if (col_diff < 10) {
       // Occlusion: the farther side of a depth jump is hidden from the next scan's viewpoint.
       if (d1 - d2 > gap) {
@@ -80,23 +81,29 @@ void FeatureExtractor::select_ring(std::uint32_t ring, std::span<const LidarPoin
 
 void FeatureExtractor::select_sector(std::int32_t sp, std::int32_t ep,
                                      std::span<const LidarPoint> points, FeatureSet& out) {
-  // Sort the sector by curvature: key = float bits (monotonic for c >= 0) << 32 | index.
-  const auto count = static_cast<std::size_t>(ep - sp + 1);
-  for (std::size_t j = 0; j < count; ++j) {
-    const std::size_t k = static_cast<std::size_t>(sp) + j;
-    sort_keys_[j] = (static_cast<std::uint64_t>(std::bit_cast<std::uint32_t>(curvature_[k])) << 32) |
-                    static_cast<std::uint64_t>(k);
-  }
-  std::sort(sort_keys_.begin(), sort_keys_.begin() + static_cast<std::ptrdiff_t>(count));
-  const auto idx = [this](std::size_t j) {
-    return static_cast<std::int32_t>(sort_keys_[j] & 0xFFFFFFFFULL);
+  // Keys: float bits (monotonic for c >= 0) << 32 | index. Only edge candidates
+  // (c > edge_threshold, not ground) are sorted in full; for the flat ones a partial sort of
+  // the few lowest is enough (each pick suppresses at most 10 neighbours).
+  const auto key_of = [this](std::size_t k) {
+    return (static_cast<std::uint64_t>(std::bit_cast<std::uint32_t>(curvature_[k])) << 32) |
+           static_cast<std::uint64_t>(k);
   };
-  std::uint32_t edges = 0;
-  for (std::size_t j = count; j-- > 0;) {
-    const std::int32_t k = idx(j);
+  const auto idx = [](std::uint64_t key) { return static_cast<std::int32_t>(key & 0xFFFFFFFFULL); };
+  std::uint64_t* edge_keys = sort_keys_.data();
+  std::uint64_t* flat_keys = sort_keys_.data() + sort_keys_.size() / 2;
+  std::size_t n_edge = 0, n_flat = 0;
+  for (std::int32_t k = sp; k <= ep; ++k) {
     const auto uk = static_cast<std::size_t>(k);
-    if (curvature_[uk] <= params_.edge_threshold) break;
-    if (picked_[uk] != 0 || seg_[uk].ground != 0) continue;
+    const float c = curvature_[uk];
+    if (c > params_.edge_threshold && seg_[uk].ground == 0) edge_keys[n_edge++] = key_of(uk);
+    if (c < params_.surf_threshold) flat_keys[n_flat++] = key_of(uk);
+  }
+  std::sort(edge_keys, edge_keys + n_edge);
+  std::uint32_t edges = 0;
+  for (std::size_t j = n_edge; j-- > 0;) {
+    const std::int32_t k = idx(edge_keys[j]);
+    const auto uk = static_cast<std::size_t>(k);
+    if (picked_[uk] != 0) continue;
     ++edges;
     const FeaturePoint f = to_feature(points[static_cast<std::size_t>(seg_[uk].point)]);
     if (edges <= params_.max_sharp) {
@@ -111,11 +118,17 @@ void FeatureExtractor::select_sector(std::int32_t sp, std::int32_t ep,
     }
     suppress_neighbours(k);
   }
+  std::size_t sorted = std::min<std::size_t>(n_flat, 11 * params_.max_flat + 16);
+  if (sorted < n_flat) std::nth_element(flat_keys, flat_keys + sorted, flat_keys + n_flat);
+  std::sort(flat_keys, flat_keys + sorted);
   std::uint32_t flats = 0;
-  for (std::size_t j = 0; j < count && flats < params_.max_flat; ++j) {
-    const std::int32_t k = idx(j);
+  for (std::size_t j = 0; j < n_flat && flats < params_.max_flat; ++j) {
+    if (j == sorted) {  // rare: many picked points, sort the rest too
+      std::sort(flat_keys + sorted, flat_keys + n_flat);
+      sorted = n_flat;
+    }
+    const std::int32_t k = idx(flat_keys[j]);
     const auto uk = static_cast<std::size_t>(k);
-    if (curvature_[uk] >= params_.surf_threshold) break;
     if (picked_[uk] != 0) continue;
     ++flats;
     kind_[uk] = -1;

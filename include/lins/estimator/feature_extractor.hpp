@@ -18,11 +18,11 @@ namespace lins::estimator {
 
 struct FeatureStats {
   std::uint32_t input_points = 0;
-  std::uint32_t projected = 0;   ///< points that landed in a range-image cell
+  std::uint32_t projected = 0;  ///< points that landed in a range-image cell
   std::uint32_t ground = 0;
-  std::uint32_t clusters = 0;    ///< accepted segments
-  std::uint32_t outliers = 0;    ///< points of dropped small clusters
-  std::uint32_t segmented = 0;   ///< points in the segmented cloud (ground subsampled)
+  std::uint32_t clusters = 0;   ///< accepted segments
+  std::uint32_t outliers = 0;   ///< points of dropped small clusters
+  std::uint32_t segmented = 0;  ///< points in the segmented cloud (ground subsampled)
 };
 
 class FeatureExtractor {
@@ -67,6 +67,7 @@ class FeatureExtractor {
   [[nodiscard]] FeaturePoint to_feature(const LidarPoint& p) const;
 
   FeatureParams params_;
+  std::size_t max_points_ = 0;  ///< points of a scan beyond this are ignored
   std::uint32_t rows_ = 0;
   std::uint32_t cols_ = 0;
   std::uint32_t ground_rings_ = 0;

@@ -17,10 +17,10 @@ struct ImuReading {
 
 /// Continuous-time noise densities of w = [n_a, n_g, n_ba, n_bg] (Eq. (5)).
 struct ImuNoiseDensity {
-  double accel = 1.4e-3;           ///< m/s^2/sqrt(Hz)
-  double gyro = 1.7e-4;            ///< rad/s/sqrt(Hz)
-  double accel_bias_walk = 1e-4;   ///< m/s^3/sqrt(Hz)
-  double gyro_bias_walk = 1e-5;    ///< rad/s^2/sqrt(Hz)
+  double accel = 1.4e-3;          ///< m/s^2/sqrt(Hz)
+  double gyro = 1.7e-4;           ///< rad/s/sqrt(Hz)
+  double accel_bias_walk = 1e-4;  ///< m/s^3/sqrt(Hz)
+  double gyro_bias_walk = 1e-5;   ///< rad/s^2/sqrt(Hz)
 };
 
 using NoiseJacobian = Eigen::Matrix<double, kStateDim, 12>;

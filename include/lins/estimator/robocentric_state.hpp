@@ -26,11 +26,11 @@ using Vec6 = Eigen::Matrix<double, 6, 1>;
 /// x_{b_{k+1}}^{b_k}, Eq. (2): pose/velocity of the current IMU frame in the previous one (b_k),
 /// IMU biases and the local gravity g^{b_k} (m/s^2, pointing down).
 struct LocalState {
-  Vec3 p = Vec3::Zero();       ///< p_{b_{k+1}}^{b_k}
-  Vec3 v = Vec3::Zero();       ///< v_{b_{k+1}}^{b_k}, expressed in b_k
-  Quat q = Quat::Identity();   ///< q_{b_{k+1}}^{b_k}: rotation from b_{k+1} to b_k
-  Vec3 ba = Vec3::Zero();      ///< accelerometer bias
-  Vec3 bg = Vec3::Zero();      ///< gyroscope bias
+  Vec3 p = Vec3::Zero();           ///< p_{b_{k+1}}^{b_k}
+  Vec3 v = Vec3::Zero();           ///< v_{b_{k+1}}^{b_k}, expressed in b_k
+  Quat q = Quat::Identity();       ///< q_{b_{k+1}}^{b_k}: rotation from b_{k+1} to b_k
+  Vec3 ba = Vec3::Zero();          ///< accelerometer bias
+  Vec3 bg = Vec3::Zero();          ///< gyroscope bias
   Vec3 g = Vec3(0.0, 0.0, -9.81);  ///< g^{b_k}
 };
 

@@ -47,9 +47,13 @@ using Quat = Eigen::Quaterniond;
   return v * (angle / sn);
 }
 
-[[nodiscard]] inline Mat3 exp_so3(const Vec3& theta) { return exp_quat(theta).toRotationMatrix(); }
+[[nodiscard]] inline Mat3 exp_so3(const Vec3& theta) {
+  return exp_quat(theta).toRotationMatrix();
+}
 
-[[nodiscard]] inline Vec3 log_so3(const Mat3& r) { return log_quat(Quat(r)); }
+[[nodiscard]] inline Vec3 log_so3(const Mat3& r) {
+  return log_quat(Quat(r));
+}
 
 /// Right Jacobian Jr(theta): Exp(theta + d) ~= Exp(theta) Exp(Jr(theta) d).
 [[nodiscard]] inline Mat3 right_jacobian(const Vec3& theta) {

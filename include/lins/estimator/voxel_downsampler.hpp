@@ -1,10 +1,10 @@
-// Voxel-grid downsampling into a fixed-size open-addressing hash (no allocation after
-// construction). Output points are voxel centroids in first-seen order (deterministic).
+// Voxel-grid downsampling of the less-flat set without a hash table: the candidates arrive ring
+// by ring in azimuth order (as LOAM downsamples per scan line), so the points of one ring that
+// fall into one voxel are consecutive; each run is replaced by its centroid. O(n), sequential,
+// deterministic, no allocation.
 #pragma once
 
-#include <cstdint>
 #include <span>
-#include <vector>
 
 #include "lins/estimator/feature_types.hpp"
 
@@ -12,27 +12,11 @@ namespace lins::estimator {
 
 class VoxelDownsampler {
  public:
-  explicit VoxelDownsampler(std::size_t max_points);
+  explicit VoxelDownsampler(std::size_t /*max_points*/) {}
 
-  /// Replaces `out` with one centroid per occupied voxel of edge `voxel` metres.
-  void downsample(std::span<const FeaturePoint> in, float voxel, FixedVector<FeaturePoint>& out);
-
- private:
-  struct Slot {
-    std::uint64_t key = 0;
-    std::uint32_t generation = 0;
-    std::int32_t out = -1;
-  };
-  struct Accum {
-    float x, y, z, intensity;
-    std::int64_t time_ns;
-    std::uint32_t count;
-    std::uint8_t ring;
-  };
-  std::vector<Slot> table_;
-  std::vector<Accum> accum_;
-  std::uint64_t mask_ = 0;
-  std::uint32_t generation_ = 0;
+  /// Replaces `out` with one centroid per run of same-ring points in one voxel of edge `voxel`.
+  static void downsample(std::span<const FeaturePoint> in, float voxel,
+                         FixedVector<FeaturePoint>& out);
 };
 
 }  // namespace lins::estimator
