@@ -32,7 +32,8 @@ std::array<float, 21> flip_covariance(const std::array<float, 21>& in) noexcept 
   for (int r = 0; r < 6; ++r) {
     for (int c = r; c < 6; ++c) {
       const auto k = static_cast<std::size_t>(upper_triangle_index(r, c));
-      out[k] = kFrdSign[static_cast<std::size_t>(r)] * kFrdSign[static_cast<std::size_t>(c)] * in[k];
+      out[k] =
+          kFrdSign[static_cast<std::size_t>(r)] * kFrdSign[static_cast<std::size_t>(c)] * in[k];
     }
   }
   return out;
@@ -54,7 +55,8 @@ void write_header(std::span<std::uint8_t, kMavlinkMaxFrameSize> out, std::size_t
 
 /// Truncates trailing zero bytes (MAVLink 2: at least one byte stays), writes header and CRC.
 std::size_t finish_frame(std::span<std::uint8_t, kMavlinkMaxFrameSize> out, std::size_t full_len,
-                         const MavlinkHeader& h, std::uint32_t msgid, std::uint8_t crc_extra) noexcept {
+                         const MavlinkHeader& h, std::uint32_t msgid,
+                         std::uint8_t crc_extra) noexcept {
   std::size_t len = full_len;
   while (len > 1 && out[kMavlinkHeaderSize + len - 1] == 0) --len;
   write_header(out, len, h, msgid);
@@ -68,22 +70,30 @@ std::size_t finish_frame(std::span<std::uint8_t, kMavlinkMaxFrameSize> out, std:
 
 std::int8_t mavlink_quality(PoseStatus status) noexcept {
   switch (status) {
-    case PoseStatus::kTracking: return 100;
-    case PoseStatus::kDegraded: return 50;
-    case PoseStatus::kImuOnly: return 10;
-    case PoseStatus::kInitializing: return 0;
-    case PoseStatus::kReset: return -1;
+    case PoseStatus::kTracking:
+      return 100;
+    case PoseStatus::kDegraded:
+      return 50;
+    case PoseStatus::kImuOnly:
+      return 10;
+    case PoseStatus::kInitializing:
+      return 0;
+    case PoseStatus::kReset:
+      return -1;
   }
   return 0;
 }
 
 std::uint8_t mavlink_system_status(PoseStatus status) noexcept {
   switch (status) {
-    case PoseStatus::kTracking: return kMavStateActive;
-    case PoseStatus::kInitializing: return kMavStateStandby;
+    case PoseStatus::kTracking:
+      return kMavStateActive;
+    case PoseStatus::kInitializing:
+      return kMavStateStandby;
     case PoseStatus::kDegraded:
     case PoseStatus::kImuOnly:
-    case PoseStatus::kReset: return kMavStateCritical;
+    case PoseStatus::kReset:
+      return kMavStateCritical;
   }
   return kMavStateStandby;
 }
@@ -174,12 +184,18 @@ std::size_t encode_mavlink_heartbeat(const MavlinkHeartbeat& hb, const MavlinkHe
 
 const char* to_string(MavlinkDecodeError e) noexcept {
   switch (e) {
-    case MavlinkDecodeError::kTooShort: return "too short";
-    case MavlinkDecodeError::kBadStx: return "not a MAVLink v2 frame";
-    case MavlinkDecodeError::kTruncated: return "truncated frame";
-    case MavlinkDecodeError::kUnknownMessage: return "unknown message id";
-    case MavlinkDecodeError::kBadChecksum: return "bad checksum";
-    case MavlinkDecodeError::kBadPayload: return "bad payload";
+    case MavlinkDecodeError::kTooShort:
+      return "too short";
+    case MavlinkDecodeError::kBadStx:
+      return "not a MAVLink v2 frame";
+    case MavlinkDecodeError::kTruncated:
+      return "truncated frame";
+    case MavlinkDecodeError::kUnknownMessage:
+      return "unknown message id";
+    case MavlinkDecodeError::kBadChecksum:
+      return "bad checksum";
+    case MavlinkDecodeError::kBadPayload:
+      return "bad payload";
   }
   return "unknown";
 }
@@ -191,8 +207,8 @@ Expected<MavlinkFrame, MavlinkDecodeError> parse_mavlink_frame(ByteSpan data) no
   if (data[0] != kMavlinkStxV2) return Unexpected{MavlinkDecodeError::kBadStx};
   const std::size_t len = data[1];
   const bool signed_frame = (data[2] & kMavlinkIncompatSigned) != 0;
-  const std::size_t size = kMavlinkHeaderSize + len + kMavlinkChecksumSize +
-                           (signed_frame ? kMavlinkSignatureSize : 0);
+  const std::size_t size =
+      kMavlinkHeaderSize + len + kMavlinkChecksumSize + (signed_frame ? kMavlinkSignatureSize : 0);
   if (data.size() < size) return Unexpected{MavlinkDecodeError::kTruncated};
   MavlinkFrame f;
   f.header = {data[4], data[5], data[6]};

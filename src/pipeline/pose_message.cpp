@@ -9,12 +9,18 @@ namespace lins::pipeline {
 
 const char* to_string(PoseDecodeError e) noexcept {
   switch (e) {
-    case PoseDecodeError::kTooShort: return "too short";
-    case PoseDecodeError::kTooLong: return "too long";
-    case PoseDecodeError::kBadMagic: return "bad magic";
-    case PoseDecodeError::kUnsupportedVersion: return "unsupported version";
-    case PoseDecodeError::kBadChecksum: return "bad checksum";
-    case PoseDecodeError::kBadStatus: return "bad status";
+    case PoseDecodeError::kTooShort:
+      return "too short";
+    case PoseDecodeError::kTooLong:
+      return "too long";
+    case PoseDecodeError::kBadMagic:
+      return "bad magic";
+    case PoseDecodeError::kUnsupportedVersion:
+      return "unsupported version";
+    case PoseDecodeError::kBadChecksum:
+      return "bad checksum";
+    case PoseDecodeError::kBadStatus:
+      return "bad status";
   }
   return "unknown";
 }

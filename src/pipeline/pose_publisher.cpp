@@ -30,7 +30,8 @@ void set_multicast_options(int fd, const UdpEndpoint& ep, const PublisherConfig&
     rc |= setsockopt(fd, IPPROTO_IPV6, IPV6_MULTICAST_HOPS, &ttl, sizeof ttl);
     rc |= setsockopt(fd, IPPROTO_IPV6, IPV6_MULTICAST_LOOP, &loop, sizeof loop);
   }
-  if (rc != 0) throw std::runtime_error("cannot set multicast options: " + std::string(strerror(errno)));
+  if (rc != 0)
+    throw std::runtime_error("cannot set multicast options: " + std::string(strerror(errno)));
 }
 
 }  // namespace

@@ -55,7 +55,8 @@ UdpEndpoint resolve_udp_endpoint(std::string_view text) {
   hints.ai_flags = host.empty() ? AI_PASSIVE : 0;
   addrinfo* result = nullptr;
   const std::string service = std::to_string(port);
-  const int rc = getaddrinfo(host.empty() ? nullptr : host.c_str(), service.c_str(), &hints, &result);
+  const int rc =
+      getaddrinfo(host.empty() ? nullptr : host.c_str(), service.c_str(), &hints, &result);
   if (rc != 0 || result == nullptr) {
     throw std::runtime_error("cannot resolve '" + ep.text + "': " + gai_strerror(rc));
   }

@@ -16,7 +16,7 @@ namespace lins::pipeline {
 /// MAVLink's X.25 CRC accumulation step (CRC-16/MCRF4XX: poly 0x1021 reflected, init 0xFFFF,
 /// no final xor). Check value over "123456789": 0x6F91.
 [[nodiscard]] constexpr std::uint16_t crc16_x25_accumulate(std::uint8_t byte,
-                                                            std::uint16_t crc) noexcept {
+                                                           std::uint16_t crc) noexcept {
   auto tmp = static_cast<std::uint8_t>(byte ^ static_cast<std::uint8_t>(crc & 0xFFU));
   tmp = static_cast<std::uint8_t>(tmp ^ static_cast<std::uint8_t>(tmp << 4U));
   return static_cast<std::uint16_t>((crc >> 8U) ^ (static_cast<std::uint16_t>(tmp) << 8U) ^

@@ -67,17 +67,31 @@ struct MavlinkField {
 
 /// ODOMETRY base fields in wire order (sorted by type size, stable; extensions excluded).
 inline constexpr std::array<MavlinkField, 15> kOdometryWireFields{{
-    {"uint64_t", "time_usec", 0}, {"float", "x", 0},          {"float", "y", 0},
-    {"float", "z", 0},            {"float", "q", 4},          {"float", "vx", 0},
-    {"float", "vy", 0},           {"float", "vz", 0},         {"float", "rollspeed", 0},
-    {"float", "pitchspeed", 0},   {"float", "yawspeed", 0},   {"float", "pose_covariance", 21},
-    {"float", "velocity_covariance", 21}, {"uint8_t", "frame_id", 0},
+    {"uint64_t", "time_usec", 0},
+    {"float", "x", 0},
+    {"float", "y", 0},
+    {"float", "z", 0},
+    {"float", "q", 4},
+    {"float", "vx", 0},
+    {"float", "vy", 0},
+    {"float", "vz", 0},
+    {"float", "rollspeed", 0},
+    {"float", "pitchspeed", 0},
+    {"float", "yawspeed", 0},
+    {"float", "pose_covariance", 21},
+    {"float", "velocity_covariance", 21},
+    {"uint8_t", "frame_id", 0},
     {"uint8_t", "child_frame_id", 0},
 }};
-/// HEARTBEAT fields in wire order (mavlink_version's type uint8_t_mavlink_version counts as uint8_t).
+/// HEARTBEAT fields in wire order (mavlink_version's type uint8_t_mavlink_version counts as
+/// uint8_t).
 inline constexpr std::array<MavlinkField, 6> kHeartbeatWireFields{{
-    {"uint32_t", "custom_mode", 0}, {"uint8_t", "type", 0}, {"uint8_t", "autopilot", 0},
-    {"uint8_t", "base_mode", 0}, {"uint8_t", "system_status", 0}, {"uint8_t", "mavlink_version", 0},
+    {"uint32_t", "custom_mode", 0},
+    {"uint8_t", "type", 0},
+    {"uint8_t", "autopilot", 0},
+    {"uint8_t", "base_mode", 0},
+    {"uint8_t", "system_status", 0},
+    {"uint8_t", "mavlink_version", 0},
 }};
 
 inline constexpr std::uint8_t kOdometryCrcExtra = 91;   // published value (common.xml generators)
@@ -106,9 +120,9 @@ inline constexpr std::size_t kHeartbeatPayloadSize = 9;
 /// ODOMETRY as sent: MAVLink frames (FRD), float32.
 struct MavlinkOdometry {
   std::uint64_t time_usec = 0;
-  std::array<float, 3> position{};     ///< x, y, z in frame_id
-  std::array<float, 4> q{1, 0, 0, 0};  ///< w, x, y, z: frame_id <- child_frame_id
-  std::array<float, 3> velocity{};     ///< in child_frame_id
+  std::array<float, 3> position{};      ///< x, y, z in frame_id
+  std::array<float, 4> q{1, 0, 0, 0};   ///< w, x, y, z: frame_id <- child_frame_id
+  std::array<float, 3> velocity{};      ///< in child_frame_id
   std::array<float, 3> angular_rate{};  ///< rollspeed, pitchspeed, yawspeed (child frame)
   std::array<float, 21> pose_covariance{};
   std::array<float, 21> velocity_covariance{};
@@ -154,7 +168,12 @@ std::size_t encode_mavlink_heartbeat(const MavlinkHeartbeat& hb, const MavlinkHe
                                      std::span<std::uint8_t, kMavlinkMaxFrameSize> out) noexcept;
 
 enum class MavlinkDecodeError : std::uint8_t {
-  kTooShort, kBadStx, kTruncated, kUnknownMessage, kBadChecksum, kBadPayload,
+  kTooShort,
+  kBadStx,
+  kTruncated,
+  kUnknownMessage,
+  kBadChecksum,
+  kBadPayload,
 };
 [[nodiscard]] const char* to_string(MavlinkDecodeError e) noexcept;
 
@@ -166,7 +185,8 @@ struct MavlinkFrame {
 };
 
 /// Parses one v2 frame at the start of `data` (only ODOMETRY and HEARTBEAT CRCs are known).
-[[nodiscard]] Expected<MavlinkFrame, MavlinkDecodeError> parse_mavlink_frame(ByteSpan data) noexcept;
+[[nodiscard]] Expected<MavlinkFrame, MavlinkDecodeError> parse_mavlink_frame(
+    ByteSpan data) noexcept;
 [[nodiscard]] Expected<MavlinkOdometry, MavlinkDecodeError> decode_odometry_payload(
     ByteSpan payload) noexcept;
 [[nodiscard]] Expected<MavlinkHeartbeat, MavlinkDecodeError> decode_heartbeat_payload(

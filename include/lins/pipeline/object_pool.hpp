@@ -13,9 +13,9 @@
 namespace lins::pipeline {
 
 struct PoolStats {
-  std::uint64_t acquired = 0;   ///< successful acquire() calls
-  std::uint64_t released = 0;   ///< release() calls that returned a buffer
-  std::uint64_t exhausted = 0;  ///< acquire() calls that found every buffer in use
+  std::uint64_t acquired = 0;      ///< successful acquire() calls
+  std::uint64_t released = 0;      ///< release() calls that returned a buffer
+  std::uint64_t exhausted = 0;     ///< acquire() calls that found every buffer in use
   std::uint64_t bad_releases = 0;  ///< release() of an index out of range or already free
 };
 

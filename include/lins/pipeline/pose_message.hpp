@@ -13,19 +13,19 @@ namespace lins::pipeline {
 
 /// Byte offsets of the version-1 message (docs/pose-protocol.md has the table).
 namespace pose_offset {
-inline constexpr std::size_t kMagic = 0;          // 4 bytes "LNSP"
-inline constexpr std::size_t kVersion = 4;        // u8
-inline constexpr std::size_t kStatus = 5;         // u8 PoseStatus
-inline constexpr std::size_t kFlags = 6;          // u8 bit 0: covariance valid
-inline constexpr std::size_t kResetCounter = 7;   // u8
-inline constexpr std::size_t kSequence = 8;       // u32
-inline constexpr std::size_t kTimestamp = 12;     // i64 ns
-inline constexpr std::size_t kPosition = 20;      // 3 x f64
-inline constexpr std::size_t kOrientation = 44;   // 4 x f64 (w, x, y, z)
-inline constexpr std::size_t kVelocity = 76;      // 3 x f32
-inline constexpr std::size_t kAngularRate = 88;   // 3 x f32
-inline constexpr std::size_t kCovariance = 100;   // 21 x f32
-inline constexpr std::size_t kChecksum = 184;     // u32 CRC-32C of bytes [0, 184)
+inline constexpr std::size_t kMagic = 0;         // 4 bytes "LNSP"
+inline constexpr std::size_t kVersion = 4;       // u8
+inline constexpr std::size_t kStatus = 5;        // u8 PoseStatus
+inline constexpr std::size_t kFlags = 6;         // u8 bit 0: covariance valid
+inline constexpr std::size_t kResetCounter = 7;  // u8
+inline constexpr std::size_t kSequence = 8;      // u32
+inline constexpr std::size_t kTimestamp = 12;    // i64 ns
+inline constexpr std::size_t kPosition = 20;     // 3 x f64
+inline constexpr std::size_t kOrientation = 44;  // 4 x f64 (w, x, y, z)
+inline constexpr std::size_t kVelocity = 76;     // 3 x f32
+inline constexpr std::size_t kAngularRate = 88;  // 3 x f32
+inline constexpr std::size_t kCovariance = 100;  // 21 x f32
+inline constexpr std::size_t kChecksum = 184;    // u32 CRC-32C of bytes [0, 184)
 }  // namespace pose_offset
 
 inline constexpr std::size_t kPoseMessageSize = 188;

@@ -60,8 +60,8 @@ class PosePublisher {
   PublisherConfig config_;
   UdpEndpoint endpoint_;
   int fd_ = -1;
-  std::uint32_t sequence_ = 0;      // linsd protocol sequence
-  std::uint8_t mav_sequence_ = 0;   // MAVLink per-link sequence (all messages)
+  std::uint32_t sequence_ = 0;     // linsd protocol sequence
+  std::uint8_t mav_sequence_ = 0;  // MAVLink per-link sequence (all messages)
   PoseStatus last_status_ = PoseStatus::kInitializing;
   TimeNs last_heartbeat_ = 0;
   bool heartbeat_sent_ = false;

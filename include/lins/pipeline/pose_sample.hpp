@@ -5,34 +5,35 @@
 #include <array>
 #include <cstdint>
 
+#include "lins/common/pose_status.hpp"
 #include "lins/common/time.hpp"
 
 namespace lins::pipeline {
 
-enum class PoseStatus : std::uint8_t {
-  kInitializing = 0,  ///< estimating gravity and gyro bias; the pose is the origin
-  kTracking = 1,      ///< lidar updates converge normally
-  kDegraded = 2,      ///< degeneracy detected or updates partially rejected
-  kImuOnly = 3,       ///< no lidar update recently: IMU dead reckoning
-  kReset = 4,         ///< the filter was re-initialized (reset_counter bumped)
-};
+/// The tracking status (shared with the output predictor): lins::PoseStatus.
+using lins::PoseStatus;
 inline constexpr std::uint8_t kPoseStatusCount = 5;
 
 [[nodiscard]] constexpr const char* to_string(PoseStatus s) noexcept {
   switch (s) {
-    case PoseStatus::kInitializing: return "initializing";
-    case PoseStatus::kTracking: return "tracking";
-    case PoseStatus::kDegraded: return "degraded";
-    case PoseStatus::kImuOnly: return "imu-only";
-    case PoseStatus::kReset: return "reset";
+    case PoseStatus::kInitializing:
+      return "initializing";
+    case PoseStatus::kTracking:
+      return "tracking";
+    case PoseStatus::kDegraded:
+      return "degraded";
+    case PoseStatus::kImuOnly:
+      return "imu-only";
+    case PoseStatus::kReset:
+      return "reset";
   }
   return "unknown";
 }
 
 struct PoseSample {
-  TimeNs time = 0;                 ///< sensor clock (the IMU sample's time), ns since the epoch
+  TimeNs time = 0;  ///< sensor clock (the IMU sample's time), ns since the epoch
   PoseStatus status = PoseStatus::kInitializing;
-  std::uint8_t reset_counter = 0;  ///< bumped on every filter reset (wraps)
+  std::uint8_t reset_counter = 0;                 ///< bumped on every filter reset (wraps)
   std::array<double, 3> position{};               ///< m, world
   std::array<double, 4> orientation{1, 0, 0, 0};  ///< w, x, y, z: world <- body
   std::array<double, 3> velocity{};               ///< m/s, world

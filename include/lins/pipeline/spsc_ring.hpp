@@ -50,9 +50,12 @@ struct RingStats {
 
 [[nodiscard]] constexpr const char* to_string(OverflowPolicy p) noexcept {
   switch (p) {
-    case OverflowPolicy::kDropNewest: return "drop-newest";
-    case OverflowPolicy::kDropOldest: return "drop-oldest";
-    case OverflowPolicy::kBlock: return "block";
+    case OverflowPolicy::kDropNewest:
+      return "drop-newest";
+    case OverflowPolicy::kDropOldest:
+      return "drop-oldest";
+    case OverflowPolicy::kBlock:
+      return "block";
   }
   return "unknown";
 }
@@ -61,7 +64,7 @@ inline constexpr std::size_t kCacheLine = 64;
 
 template <typename T>
 class SpscRing {
-  static_assert(std::is_default_constructible_v<T> && std::is_nothrow_copy_assignable_v<T>,
+  static_assert(std::is_default_constructible_v<T> && std::is_copy_assignable_v<T>,
                 "ring elements are default-constructed once and copied in and out");
 
  public:
@@ -97,9 +100,12 @@ class SpscRing {
   PushResult push(const T& v) noexcept {
     if (try_push(v)) return PushResult::kPushed;
     switch (policy_) {
-      case OverflowPolicy::kDropNewest: break;
-      case OverflowPolicy::kDropOldest: return push_dropping_oldest(v);
-      case OverflowPolicy::kBlock: return push_blocking(v);
+      case OverflowPolicy::kDropNewest:
+        break;
+      case OverflowPolicy::kDropOldest:
+        return push_dropping_oldest(v);
+      case OverflowPolicy::kBlock:
+        return push_blocking(v);
     }
     bump(dropped_newest_);
     return PushResult::kDroppedNewest;
@@ -224,6 +230,8 @@ class SpscRing {
       if (std::chrono::steady_clock::now() >= deadline) break;
       if (i < kSpinIterations) {
         cpu_relax();
+      } else if (i < 8 * kSpinIterations) {
+        std::this_thread::yield();
       } else {
         std::this_thread::sleep_for(std::chrono::microseconds(20));
       }

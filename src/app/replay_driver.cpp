@@ -1,0 +1,154 @@
+#include "replay_driver.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+
+#include "lins/io/mtb_source.hpp"
+#include "processing_chain.hpp"
+#include "replay_sources.hpp"
+#include "run_outputs.hpp"
+#include "run_stats.hpp"
+#include "sensor_frontends.hpp"
+#include "threaded_pipeline.hpp"
+
+namespace lins::app {
+namespace {
+
+std::int64_t steady_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+/// The deterministic replay: one thread, lidar datagrams and IMU samples merged by time.
+class DeterministicReplay {
+ public:
+  DeterministicReplay(const CliOptions& o, const Config& c, ReplayOutputs& out)
+      : lidar_(open_lidar_capture(o.lidar, c.lidar)),
+        imu_(io::open_serial_log(o.imu)),
+        lidar_fe_(c),
+        imu_fe_(c),
+        chain_(c, lidar_fe_.geometry()),
+        out_(out),
+        output_(out.publisher.get(), out.poses.get()),
+        progress_(o.progress) {}
+
+  void run() {
+    anchor_imu_clock();
+    for (;;) {
+      fill_imu();
+      const bool have_lidar = lidar_.peek();
+      if (imu_queue_.empty() && !have_lidar) break;
+      if (!imu_queue_.empty() &&
+          (!have_lidar || imu_queue_.front().time <= lidar_.record().receive_time)) {
+        deliver_imu();
+      } else {
+        deliver_lidar();
+      }
+    }
+    if (auto s = lidar_fe_.flush()) pending_.push_back(*s);
+    while (!pending_.empty()) process_front_scan();
+    progress_.finish();
+    fill_stats();
+  }
+
+ private:
+  void anchor_imu_clock() {
+    // A raw .mtb log has no receive times: its SampleTimeFine starts at the first lidar time.
+    if (imu_.peek() && imu_.record().receive_time == 0 && lidar_.peek()) {
+      imu_fe_.set_replay_anchor(lidar_.record().receive_time);
+    }
+  }
+
+  void fill_imu() {
+    while (imu_queue_.empty() && imu_.peek()) {
+      imu_fe_.process(imu_.record(), [this](const ImuSample& s) { imu_queue_.push_back(s); });
+      imu_.consume();
+    }
+  }
+
+  void deliver_imu() {
+    const ImuSample s = imu_queue_.front();
+    imu_queue_.pop_front();
+    chain_.process_imu(s);
+    last_imu_time_ = s.time;
+    const std::int64_t t0 = steady_ns();
+    (void)output_.process_imu(s, s.time);
+    out_.stats.add_output_ns(steady_ns() - t0);
+    // The estimator wants every IMU sample up to a scan's end before the scan.
+    while (!pending_.empty() && pending_.front().end_time < last_imu_time_) process_front_scan();
+  }
+
+  void deliver_lidar() {
+    const io::SourceRecord& r = lidar_.record();
+    progress_.update(r.receive_time, out_.stats.scans());
+    if (auto scan = lidar_fe_.process(r)) pending_.push_back(*scan);
+    lidar_.consume();
+    // Never hold every scan buffer waiting for IMU data (IMU log shorter or offset).
+    while (pending_.size() + 1 >= lidar_fe_.assembler_pool_size()) process_front_scan();
+  }
+
+  void process_front_scan() {
+    const Scan scan = pending_.front();
+    pending_.pop_front();
+    ScanRecord rec;
+    const auto update = chain_.process_scan(scan, rec);
+    lidar_fe_.release(scan.pool_index);
+    out_.stats.add_scan(rec);
+    if (!update) return;
+    output_.process_estimate(*update);
+    out_.odometry->write(update->time, update->odometry_pose);
+    out_.mapped->write(update->time, update->mapped_pose);
+  }
+
+  void fill_stats() {
+    RunStats& s = out_.stats;
+    add_frontend_counters(s, lidar_fe_, imu_fe_);
+    add_chain_counters(s, chain_);
+    s.set_counter("output.published", output_.published());
+    s.set_counter("output.estimates_too_old", output_.estimates_too_old());
+    s.set_counter("pcap.filtered", lidar_.source().stats().filtered);
+    s.set_counter("pcap.truncated", lidar_.source().stats().truncated);
+    chain_.mapper().save_map(out_.dir / "map.pcd");
+  }
+
+  HeldSource lidar_;
+  HeldSource imu_;
+  LidarFrontEnd lidar_fe_;
+  ImuFrontEnd imu_fe_;
+  EstimationChain chain_;
+  ReplayOutputs& out_;
+  OutputStage output_;
+  ProgressLine progress_;
+  std::deque<ImuSample> imu_queue_;
+  std::deque<Scan> pending_;
+  TimeNs last_imu_time_ = 0;
+};
+
+}  // namespace
+
+int run_replay(const CliOptions& o, const Config& c) {
+  std::filesystem::create_directories(o.out_dir);
+  ReplayOutputs out(o.out_dir, c, o.publish.has_value());
+  const auto wall0 = std::chrono::steady_clock::now();
+  if (o.deterministic) {
+    DeterministicReplay(o, c, out).run();
+  } else {
+    run_threaded_replay(o, c, out);
+  }
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  out.stats.set_value("wall_time_s", wall_s);
+  out.finish();
+  spdlog::info("replay done in {:.2f} s: {}", wall_s, out.stats.summary());
+  spdlog::info(
+      "wrote {}/odometry.tum ({} poses), mapped.tum, poses.tum ({} poses), map.pcd, stats.json",
+      o.out_dir.string(), out.odometry->lines(), out.poses->lines());
+  return out.stats.scans() > 0 ? 0 : 1;
+}
+
+}  // namespace lins::app

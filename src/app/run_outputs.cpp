@@ -1,0 +1,77 @@
+#include "run_outputs.hpp"
+
+#include <fstream>
+#include <stdexcept>
+
+namespace lins::app {
+
+pipeline::PublisherConfig publisher_config(const OutputConfig& output) {
+  pipeline::PublisherConfig p;
+  p.destination = output.destination;
+  p.format = pipeline::parse_pose_format(output.format);
+  return p;
+}
+
+ReplayOutputs::ReplayOutputs(const std::filesystem::path& d, const Config& config, bool publish)
+    : dir(d),
+      odometry(std::make_unique<TumWriter>((d / "odometry.tum").string())),
+      mapped(std::make_unique<TumWriter>((d / "mapped.tum").string())),
+      poses(std::make_unique<TumWriter>((d / "poses.tum").string())) {
+  if (publish)
+    publisher = std::make_unique<pipeline::PosePublisher>(publisher_config(config.output));
+}
+
+void ReplayOutputs::finish() {
+  odometry->flush();
+  mapped->flush();
+  poses->flush();
+  if (publisher) {
+    stats.set_counter("publisher.sent", publisher->stats().sent);
+    stats.set_counter("publisher.send_errors", publisher->stats().send_errors);
+    stats.set_counter("publisher.would_block", publisher->stats().would_block);
+  }
+  std::ofstream js(dir / "stats.json");
+  if (!js) throw std::runtime_error("cannot write " + (dir / "stats.json").string());
+  js << stats.to_json();
+}
+
+void add_frontend_counters(RunStats& s, const LidarFrontEnd& lidar, const ImuFrontEnd& imu) {
+  const auto& l = lidar.stats();
+  s.set_counter("lidar.datagrams", l.datagrams);
+  s.set_counter("lidar.decoded", l.decoded);
+  s.set_counter("lidar.decode_errors", l.decode_errors);
+  s.set_counter("lidar.aux_packets", l.aux_packets);
+  s.set_counter("lidar.invalid_stamps", l.invalid_stamps);
+  const auto& a = lidar.assembler();
+  s.set_counter("assembler.scans", a.scans);
+  s.set_counter("assembler.missing_packets", a.missing_packets);
+  s.set_counter("assembler.dropped_scans", a.dropped_scans);
+  s.set_counter("assembler.overflowed_points", a.overflowed_points);
+  s.set_counter("assembler.late_packets", a.late_packets);
+  s.set_counter("lidar_clock.unlocked_packets", lidar.clock().unlocked_packets);
+  const auto& i = imu.stats();
+  s.set_counter("imu.samples", i.samples);
+  s.set_counter("imu.decode_errors", i.decode_errors);
+  s.set_counter("imu.untimed", i.untimed);
+  s.set_counter("imu.no_inertial_data", i.no_inertial_data);
+  s.set_counter("xbus.bad_checksums", imu.framer().bad_checksums);
+  s.set_counter("xbus.resyncs", imu.framer().resyncs);
+  s.set_counter("xbus.garbage_bytes", imu.framer().garbage_bytes);
+}
+
+void add_chain_counters(RunStats& s, const EstimationChain& chain) {
+  const auto& c = chain.lio().counters();
+  s.set_counter("estimator.scans", c.scans);
+  s.set_counter("estimator.imu_samples", c.imu_samples);
+  s.set_counter("estimator.imu_overflow", c.imu_overflow);
+  s.set_counter("estimator.imu_out_of_order", c.imu_out_of_order);
+  s.set_counter("estimator.imu_gaps", c.imu_gaps);
+  s.set_counter("estimator.degenerate_scans", c.degenerate_scans);
+  s.set_counter("estimator.insufficient_scans", c.insufficient_scans);
+  s.set_counter("estimator.resets", c.resets);
+  s.set_counter("estimator.rejected_scans", c.rejected_scans);
+  s.set_counter("mapping.keyframes", chain.mapper().keyframes());
+  s.set_counter("mapping.loop_closures", chain.mapper().loop_closures());
+}
+
+}  // namespace lins::app

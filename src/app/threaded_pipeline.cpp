@@ -1,0 +1,288 @@
+#include "threaded_pipeline.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "lins/io/mtb_source.hpp"
+#include "replay_sources.hpp"
+#include "sensor_frontends.hpp"
+
+namespace lins::app {
+namespace {
+
+using namespace std::chrono_literals;
+using pipeline::OverflowPolicy;
+using pipeline::PushResult;
+using pipeline::SpscRing;
+
+std::int64_t steady_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+/// Replay pacing: data time t is due at wall start + (t - t0) / speed.
+class Pacer {
+ public:
+  explicit Pacer(double speed) : speed_(speed) {}
+  void wait_until_due(TimeNs t) {
+    if (speed_ <= 0.0 || t == 0) return;
+    TimeNs t0 = t0_.load(std::memory_order_acquire);
+    if (t0 == 0) {
+      TimeNs expected = 0;
+      t0_.compare_exchange_strong(expected, t, std::memory_order_acq_rel);
+      t0 = t0_.load(std::memory_order_acquire);
+    }
+    const auto due = start_ + std::chrono::nanoseconds(
+                                  static_cast<std::int64_t>(static_cast<double>(t - t0) / speed_));
+    std::this_thread::sleep_until(due);
+  }
+
+ private:
+  double speed_;
+  std::atomic<TimeNs> t0_{0};
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+class Pipeline {
+ public:
+  Pipeline(const Config& c, const PipelineOptions& o, io::Source& lidar, io::Source& imu,
+           const PipelineSinks& sinks, const std::atomic<bool>& stop)
+      : opt_(o),
+        lidar_src_(lidar),
+        imu_src_(imu),
+        sinks_(sinks),
+        stop_(stop),
+        lidar_fe_(c),
+        imu_fe_(c),
+        chain_(c, lidar_fe_.geometry()),
+        output_(sinks.publisher, sinks.poses),
+        pacer_(o.speed),
+        scans_(o.scan_ring, o.live ? OverflowPolicy::kDropNewest : OverflowPolicy::kBlock, 5s),
+        released_(64, OverflowPolicy::kDropNewest),
+        est_imu_(o.imu_ring, o.live ? OverflowPolicy::kDropOldest : OverflowPolicy::kBlock, 1s),
+        out_imu_(o.imu_ring, o.live ? OverflowPolicy::kDropOldest : OverflowPolicy::kBlock, 1s),
+        updates_(o.update_ring, OverflowPolicy::kDropOldest) {}
+
+  void run(RunStats& stats, const std::function<void(const EstimationChain&)>& at_end) {
+    pipeline::RealtimeResult rt;
+    pipeline::apply_memory_lock(opt_.realtime.mlockall, rt);
+    std::thread lidar_thread([this] { lidar_rx(); });
+    std::thread imu_thread([this] { imu_rx(); });
+    std::thread est_thread([this] { estimator(); });
+    std::thread out_thread([this] { output(); });
+    lidar_thread.join();
+    imu_thread.join();
+    est_thread.join();
+    out_thread.join();
+    for (const auto& w : rt.warnings) spdlog::warn("{}", w);
+    for (const auto& w : thread_warnings_) spdlog::warn("{}", w);
+    collect(stats);
+    if (at_end) at_end(chain_);
+  }
+
+ private:
+  bool stopping() const { return stop_.load(std::memory_order_acquire); }
+
+  void apply_rt(const char* name, const pipeline::ThreadRealtime& t) {
+    pipeline::RealtimeResult r;
+    pipeline::apply_thread_realtime(name, t, r);
+    if (!r.warnings.empty()) {
+      const std::lock_guard<std::mutex> lock(warn_mutex_);
+      for (auto& w : r.warnings) thread_warnings_.push_back(std::move(w));
+    }
+  }
+
+  void lidar_rx() {
+    apply_rt("lins-lidar-rx", opt_.realtime.lidar_rx);
+    io::SourceRecord r;
+    while (!stopping()) {
+      std::uint16_t idx = 0;
+      while (released_.try_pop(idx)) lidar_fe_.release(idx);
+      if (opt_.lidar_aux != nullptr && opt_.lidar_aux->read(r, 0ms) == io::ReadStatus::kOk) {
+        (void)lidar_fe_.process(r);
+      }
+      const io::ReadStatus st = lidar_src_.read(r, 100ms);
+      if (st == io::ReadStatus::kEndOfStream) break;
+      if (st != io::ReadStatus::kOk) continue;
+      pacer_.wait_until_due(r.receive_time);
+      if (auto scan = lidar_fe_.process(r)) hand_over(*scan);
+    }
+    if (auto scan = lidar_fe_.flush()) hand_over(*scan);
+    lidar_done_.store(true, std::memory_order_release);
+  }
+
+  void hand_over(const Scan& scan) {
+    // A dropped scan's buffer goes straight back to the assembler's pool.
+    if (scans_.push(scan) == PushResult::kDroppedNewest) lidar_fe_.release(scan.pool_index);
+  }
+
+  void imu_rx() {
+    apply_rt("lins-imu-rx", opt_.realtime.imu_rx);
+    io::SourceRecord r;
+    while (!stopping()) {
+      const io::ReadStatus st = imu_src_.read(r, 100ms);
+      if (st == io::ReadStatus::kEndOfStream) break;
+      if (st != io::ReadStatus::kOk) continue;
+      if (opt_.on_imu_record) opt_.on_imu_record(r, imu_fe_);
+      imu_fe_.process(r, [this](const ImuSample& s) {
+        pacer_.wait_until_due(s.time);
+        (void)est_imu_.push(s);
+        (void)out_imu_.push(s);
+      });
+    }
+    imu_done_.store(true, std::memory_order_release);
+  }
+
+  void estimator() {
+    apply_rt("lins-estimator", opt_.realtime.estimator);
+    std::optional<Scan> held;
+    TimeNs last_imu = 0;
+    for (;;) {
+      ImuSample s;
+      bool got = false;
+      while (est_imu_.try_pop(s)) {
+        chain_.process_imu(s);
+        last_imu = s.time;
+        got = true;
+      }
+      if (!held) {
+        Scan scan;
+        if (scans_.try_pop(scan)) held = scan;
+      }
+      const bool imu_over =
+          imu_done_.load(std::memory_order_acquire) && est_imu_.size_approx() == 0;
+      if (held && (held->end_time < last_imu || imu_over || stopping())) {
+        process_scan(*held);
+        held.reset();
+        continue;
+      }
+      if (!held && lidar_done_.load(std::memory_order_acquire) && scans_.size_approx() == 0 &&
+          (imu_over || stopping())) {
+        break;
+      }
+      if (stopping() && !held && scans_.size_approx() == 0) break;
+      if (!got && est_imu_.pop_wait(s, 5ms)) {
+        chain_.process_imu(s);
+        last_imu = s.time;
+      }
+    }
+    est_done_.store(true, std::memory_order_release);
+  }
+
+  void process_scan(const Scan& scan) {
+    ScanRecord rec;
+    const auto u = chain_.process_scan(scan, rec);
+    (void)released_.push(scan.pool_index);
+    records_.push_back(rec);
+    if (!u) return;
+    (void)updates_.push(*u);
+    if (sinks_.odometry != nullptr) sinks_.odometry->write(u->time, u->odometry_pose);
+    if (sinks_.mapped != nullptr) sinks_.mapped->write(u->time, u->mapped_pose);
+  }
+
+  void output() {
+    apply_rt("lins-output", opt_.realtime.output);
+    const auto period =
+        sinks_.notifier != nullptr ? sinks_.notifier->watchdog_period() : std::nullopt;
+    auto next_ping = std::chrono::steady_clock::now();
+    for (;;) {
+      EstimateUpdate u;
+      while (updates_.try_pop(u)) output_.process_estimate(u);
+      ImuSample s;
+      if (out_imu_.pop_wait(s, 20ms)) {
+        const std::int64_t t0 = steady_ns();
+        (void)output_.process_imu(s, t0);
+        output_ns_.push_back(steady_ns() - t0);
+      } else if (est_done_.load(std::memory_order_acquire) && out_imu_.size_approx() == 0) {
+        break;
+      }
+      if (sinks_.publisher != nullptr) sinks_.publisher->tick(steady_ns());
+      if (period && std::chrono::steady_clock::now() >= next_ping) {
+        sinks_.notifier->watchdog();  // the output thread's heartbeat
+        next_ping = std::chrono::steady_clock::now() + *period / 2;
+      }
+    }
+  }
+
+  void collect(RunStats& s) {
+    for (const auto& r : records_) s.add_scan(r);
+    for (const auto ns : output_ns_) s.add_output_ns(ns);
+    add_frontend_counters(s, lidar_fe_, imu_fe_);
+    add_chain_counters(s, chain_);
+    const auto ring = [&s](const char* name, const pipeline::RingStats& r) {
+      s.set_counter(std::string("ring.") + name + ".dropped_newest", r.dropped_newest);
+      s.set_counter(std::string("ring.") + name + ".dropped_oldest", r.dropped_oldest);
+    };
+    ring("scans", scans_.stats());
+    ring("estimator_imu", est_imu_.stats());
+    ring("output_imu", out_imu_.stats());
+    ring("updates", updates_.stats());
+    s.set_counter("output.published", output_.published());
+    s.set_counter("output.estimates_too_old", output_.estimates_too_old());
+  }
+
+  PipelineOptions opt_;
+  io::Source& lidar_src_;
+  io::Source& imu_src_;
+  PipelineSinks sinks_;
+  const std::atomic<bool>& stop_;
+  LidarFrontEnd lidar_fe_;
+  ImuFrontEnd imu_fe_;
+  EstimationChain chain_;
+  OutputStage output_;
+  Pacer pacer_;
+  SpscRing<Scan> scans_;
+  SpscRing<std::uint16_t> released_;
+  SpscRing<ImuSample> est_imu_;
+  SpscRing<ImuSample> out_imu_;
+  SpscRing<EstimateUpdate> updates_;
+  std::atomic<bool> lidar_done_{false};
+  std::atomic<bool> imu_done_{false};
+  std::atomic<bool> est_done_{false};
+  std::vector<ScanRecord> records_;      // estimator thread only
+  std::vector<std::int64_t> output_ns_;  // output thread only
+  std::mutex warn_mutex_;
+  std::vector<std::string> thread_warnings_;
+};
+
+}  // namespace
+
+void run_threaded_pipeline(const Config& config, const PipelineOptions& options, io::Source& lidar,
+                           io::Source& imu, const PipelineSinks& sinks,
+                           const std::atomic<bool>& stop, RunStats& stats,
+                           const std::function<void(const EstimationChain&)>& at_end) {
+  auto p = std::make_unique<Pipeline>(config, options, lidar, imu, sinks, stop);
+  p->run(stats, at_end);
+}
+
+void run_threaded_replay(const CliOptions& o, const Config& c, ReplayOutputs& out) {
+  auto lidar = open_lidar_capture(o.lidar, c.lidar);
+  auto imu = io::open_serial_log(o.imu);
+  PipelineOptions po;
+  po.speed = o.speed;
+  po.realtime = o.realtime;
+  // A raw .mtb log has no receive times: anchor its SampleTimeFine at the first lidar time.
+  HeldSource first(open_lidar_capture(o.lidar, c.lidar));
+  const TimeNs anchor = first.peek() ? first.record().receive_time : 0;
+  bool anchored = false;
+  po.on_imu_record = [anchor, anchored](io::SourceRecord& r, ImuFrontEnd& fe) mutable {
+    if (!anchored && r.receive_time == 0) fe.set_replay_anchor(anchor);
+    anchored = true;
+  };
+  PipelineSinks sinks;
+  sinks.publisher = out.publisher.get();
+  sinks.poses = out.poses.get();
+  sinks.odometry = out.odometry.get();
+  sinks.mapped = out.mapped.get();
+  const std::atomic<bool> never{false};
+  run_threaded_pipeline(
+      c, po, *lidar, *imu, sinks, never, out.stats,
+      [&out](const EstimationChain& chain) { chain.mapper().save_map(out.dir / "map.pcd"); });
+}
+
+}  // namespace lins::app

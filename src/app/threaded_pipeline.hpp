@@ -1,0 +1,56 @@
+// The threaded wiring of linsd run (and of linsd replay without --deterministic): threads only
+// move data between the stage objects through SPSC rings (ARCHITECTURE.md "Threads are wiring").
+//
+//   lidar_rx ──scan index──▶ estimator ──EstimateUpdate──▶ output ──▶ PosePublisher
+//      ▲  └──────pool index returned◀────┘      ▲
+//   imu_rx ──ImuSample──▶ estimator             │
+//      └─────ImuSample───────────────────────────┘
+// The estimator thread runs LIO and the mapping refinement one after the other (one thread).
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+
+#include "cli.hpp"
+#include "lins/core/config.hpp"
+#include "lins/io/source.hpp"
+#include "lins/pipeline/realtime.hpp"
+#include "lins/pipeline/sd_notify.hpp"
+#include "lins/pipeline/spsc_ring.hpp"
+#include "processing_chain.hpp"
+#include "run_outputs.hpp"
+
+namespace lins::app {
+
+struct PipelineSinks {
+  pipeline::PosePublisher* publisher = nullptr;   ///< optional
+  TumWriter* poses = nullptr;                     ///< optional (replay)
+  TumWriter* odometry = nullptr;                  ///< optional (replay)
+  TumWriter* mapped = nullptr;                    ///< optional (replay)
+  pipeline::SystemdNotifier* notifier = nullptr;  ///< optional (run): WATCHDOG=1 from output
+};
+
+struct PipelineOptions {
+  double speed = 0.0;  ///< replay pacing: 0 = none, 1 = real time, N = N x
+  bool live = false;   ///< run until stop is requested (sources never end)
+  pipeline::RealtimeConfig realtime;
+  std::size_t imu_ring = 4096;
+  std::size_t scan_ring = 4;
+  std::size_t update_ring = 16;
+  /// IMU bytes back to the device (Xsens configurator); called on the imu_rx thread.
+  std::function<void(io::SourceRecord&, ImuFrontEnd&)> on_imu_record;
+  io::Source* lidar_aux = nullptr;  ///< live: second socket (position / DIFOP port)
+};
+
+/// Runs the pipeline until both sources end (replay) or `stop` becomes true (live).
+void run_threaded_pipeline(const Config& config, const PipelineOptions& options, io::Source& lidar,
+                           io::Source& imu, const PipelineSinks& sinks,
+                           const std::atomic<bool>& stop, RunStats& stats,
+                           const std::function<void(const EstimationChain&)>& at_end = {});
+
+/// linsd replay without --deterministic.
+void run_threaded_replay(const CliOptions& options, const Config& config, ReplayOutputs& out);
+
+}  // namespace lins::app

@@ -1,0 +1,37 @@
+# Pipeline tests: rings, pools, pose stream, publisher, linsd CLI.
+set(LINS_NODE_MODULES "/opt/lins-node/node_modules" CACHE PATH
+    "node_modules holding node-mavlink (independent MAVLink decoder for pipeline_test)")
+
+set(pipeline_test_sources
+  spsc_ring_test.cpp
+  object_pool_test.cpp
+  pose_message_test.cpp
+  mavlink_test.cpp
+  publisher_test.cpp
+  sd_notify_test.cpp
+)
+if(TARGET linsd)
+  list(APPEND pipeline_test_sources linsd_cli_test.cpp)
+endif()
+if(LINS_BUILD_TESTS)
+  lins_add_gtest(pipeline_test SOURCES ${pipeline_test_sources} LIBS lins_pipeline)
+  target_compile_definitions(pipeline_test PRIVATE
+    LINS_NODE_MODULES="${LINS_NODE_MODULES}"
+    LINS_MAVLINK_DECODER="${CMAKE_CURRENT_SOURCE_DIR}/mavlink_decode.cjs"
+    LINS_PIPELINE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  if(TARGET linsd)
+    target_compile_definitions(pipeline_test PRIVATE LINSD_EXE="$<TARGET_FILE:linsd>")
+    add_dependencies(pipeline_test linsd)
+  endif()
+endif()
+
+if(TARGET lins_app AND TARGET lins_fusion)
+  lins_add_benchmark(pipeline_bench SOURCES pipeline_bench.cpp LIBS lins_pipeline lins_app)
+  if(TARGET pipeline_bench)
+    target_compile_definitions(pipeline_bench PRIVATE LINS_BENCH_OUTPUT_STAGE=1)
+  endif()
+else()
+  lins_add_benchmark(pipeline_bench SOURCES pipeline_bench.cpp LIBS lins_pipeline)
+endif()
+
+lins_add_fuzzer(fuzz_pose_protocol SOURCES fuzz_pose_protocol.cpp LIBS lins_pipeline)

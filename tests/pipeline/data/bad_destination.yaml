@@ -1,0 +1,2 @@
+output:
+  destination: "127.0.0.1"

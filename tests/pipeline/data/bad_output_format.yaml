@@ -1,0 +1,3 @@
+output:
+  destination: "127.0.0.1:9870"
+  format: json

@@ -1,0 +1,3 @@
+lidar:
+  model: vlp16
+  prot: 2368
