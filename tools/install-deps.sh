@@ -20,4 +20,11 @@ if [ ${#missing[@]} -gt 0 ]; then
   apt-get update -qq
   apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
+# An independent MAVLink implementation for the pose-stream cross-check (tests/pipeline):
+# node-mavlink from the npm registry, into /opt/lins-node (idempotent).
+if command -v npm >/dev/null 2>&1 && [ ! -d /opt/lins-node/node_modules/node-mavlink ]; then
+  mkdir -p /opt/lins-node
+  npm install --prefix /opt/lins-node --no-audit --no-fund --silent node-mavlink@2.3.0 >/dev/null 2>&1 \
+    || echo "install-deps: warning: npm install node-mavlink failed (the MAVLink cross-check will skip)"
+fi
 echo "install-deps: all ${#packages[@]} packages present"
