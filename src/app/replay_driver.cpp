@@ -132,6 +132,10 @@ class DeterministicReplay {
 }  // namespace
 
 int run_replay(const CliOptions& o, const Config& c) {
+  // Open both inputs once before anything is written, so that a missing or malformed file
+  // fails with its own error and leaves no output behind.
+  (void)open_lidar_capture(o.lidar, c.lidar);
+  (void)io::open_serial_log(o.imu);
   std::filesystem::create_directories(o.out_dir);
   ReplayOutputs out(o.out_dir, c, o.publish.has_value());
   const auto wall0 = std::chrono::steady_clock::now();
@@ -148,6 +152,15 @@ int run_replay(const CliOptions& o, const Config& c) {
   spdlog::info(
       "wrote {}/odometry.tum ({} poses), mapped.tum, poses.tum ({} poses), map.pcd, stats.json",
       o.out_dir.string(), out.odometry->lines(), out.poses->lines());
+  if (out.stats.counter("imu.samples") == 0) {
+    spdlog::error("{}: no IMU sample decoded (no MTData2 message with inertial data); "
+                  "outputs removed", o.imu.string());
+    for (const char* f : {"odometry.tum", "mapped.tum", "poses.tum", "map.pcd", "stats.json"}) {
+      std::error_code ec;
+      std::filesystem::remove(o.out_dir / f, ec);
+    }
+    return 1;
+  }
   return out.stats.scans() > 0 ? 0 : 1;
 }
 

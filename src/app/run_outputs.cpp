@@ -48,6 +48,10 @@ void add_frontend_counters(RunStats& s, const LidarFrontEnd& lidar, const ImuFro
   s.set_counter("assembler.dropped_scans", a.dropped_scans);
   s.set_counter("assembler.overflowed_points", a.overflowed_points);
   s.set_counter("assembler.late_packets", a.late_packets);
+  s.set_counter("assembler.duplicate_packets", a.duplicate_packets);
+  s.set_counter("assembler.reordered_packets", a.reordered_packets);
+  s.set_counter("assembler.time_steps", a.time_steps);
+  s.set_counter("assembler.forced_cuts", a.forced_cuts);
   s.set_counter("lidar_clock.unlocked_packets", lidar.clock().unlocked_packets);
   const auto& i = imu.stats();
   s.set_counter("imu.samples", i.samples);

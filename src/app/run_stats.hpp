@@ -17,6 +17,11 @@ class RunStats {
   void add_output_ns(std::int64_t ns) { output_ns_.push_back(ns); }
   /// A named counter (drops, decode errors, ...), shown under "counters".
   void set_counter(const std::string& name, std::uint64_t v) { counters_[name] = v; }
+  /// A counter's value (0 when it was never set).
+  [[nodiscard]] std::uint64_t counter(const std::string& name) const {
+    const auto it = counters_.find(name);
+    return it == counters_.end() ? 0 : it->second;
+  }
   void set_value(const std::string& name, double v) { values_[name] = v; }
 
   [[nodiscard]] std::size_t scans() const noexcept { return scans_.size(); }

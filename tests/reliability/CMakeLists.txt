@@ -1,0 +1,26 @@
+# reliability_test: end-to-end fault-injection tests (issue #7). They drive the built tools
+# (lins-sim -> linsd replay -> lins-eval / lins-decode) and assert measured outcomes.
+if(TARGET lins-sim AND TARGET linsd AND TARGET lins-eval AND TARGET lins-decode)
+  lins_add_gtest(reliability_test
+    SOURCES
+      reliability_support.cpp
+      pcap_edit.cpp
+      mtb_edit.cpp
+      lidar_faults_test.cpp
+      imu_faults_test.cpp
+      blackout_test.cpp
+      time_faults_test.cpp
+      estimator_faults_test.cpp
+      bad_input_test.cpp
+      determinism_test.cpp
+    LIBS lins_io lins_velodyne lins_xsens)
+  target_compile_definitions(reliability_test PRIVATE
+    LINS_SIM_EXE="$<TARGET_FILE:lins-sim>"
+    LINS_EVAL_EXE="$<TARGET_FILE:lins-eval>"
+    LINSD_EXE="$<TARGET_FILE:linsd>"
+    LINS_DECODE_EXE="$<TARGET_FILE:lins-decode>"
+    LINS_RELIABILITY_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/work")
+  add_dependencies(reliability_test lins-sim linsd lins-eval lins-decode)
+else()
+  message(STATUS "reliability_test: needs lins-sim, linsd, lins-eval and lins-decode; not built")
+endif()
