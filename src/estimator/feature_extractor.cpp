@@ -40,7 +40,6 @@ FeatureExtractor::FeatureExtractor(const LidarGeometry& geometry, const FeatureP
   }
   max_ground_slope_rad_ = params.ground_max_slope_deg * kDegToRad;
   tan_ground_slope_ = std::tan(max_ground_slope_rad_);
-  tan2_ground_slope_ = tan_ground_slope_ * tan_ground_slope_;
   mount_rad_ = params.sensor_mount_angle_deg * kDegToRad;
   const float cot_theta = 1.F / std::tan(params.segment_theta_deg * kDegToRad);
   const float h_res = 2.F * std::numbers::pi_v<float> / static_cast<float>(cols_);
@@ -59,6 +58,7 @@ FeatureExtractor::FeatureExtractor(const LidarGeometry& geometry, const FeatureP
   label_.assign(cells, kNoSegment);
   ground_.assign(cells, 0);
   queue_.assign(cells, 0);
+  ring_hit_.assign(rows_, 0);
   seg_.assign(cells, SegPoint{});
   ring_start_.assign(rows_, 0);
   ring_end_.assign(rows_, 0);
@@ -80,67 +80,61 @@ void FeatureExtractor::project(std::span<const LidarPoint> points) {
   std::fill(range_.begin(), range_.end(), 0.F);
   std::fill(label_.begin(), label_.end(), kNoSegment);
   std::fill(ground_.begin(), ground_.end(), std::uint8_t{0});
-  // Locals so that the int32 stores below cannot alias them (no reloads per point).
-  float* const range = range_.data();
-  std::int32_t* const index = index_.data();
-  std::int32_t* const label = label_.data();
-  const std::uint32_t rows = rows_;
-  const std::uint32_t cols = cols_;
   const float min_r2 = params_.min_range * params_.min_range;
   const float max_r2 = params_.max_range * params_.max_range;
   const std::size_t n = std::min(points.size(), max_points_);
-  std::uint32_t projected = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const LidarPoint& p = points[i];
-    if (p.ring >= rows || p.azimuth_cdeg >= 36000) continue;
+    if (p.ring >= rows_ || p.azimuth_cdeg >= 36000) continue;
     const float r2 = p.x * p.x + p.y * p.y + p.z * p.z;
     if (!(r2 >= min_r2 && r2 <= max_r2)) continue;  // also rejects NaN
-    const std::uint32_t col = static_cast<std::uint32_t>(p.azimuth_cdeg) * cols / 36000U;
-    const std::size_t cell = static_cast<std::size_t>(p.ring) * cols + col;
-    if (range[cell] > 0.F) continue;  // keep the first return of a cell
-    range[cell] = std::sqrt(r2);
-    index[cell] = static_cast<std::int32_t>(i);
-    label[cell] = kUnlabelled;
-    ++projected;
+    const std::uint32_t col = static_cast<std::uint32_t>(p.azimuth_cdeg) * cols_ / 36000U;
+    const std::size_t cell = static_cast<std::size_t>(p.ring) * cols_ + col;
+    if (range_[cell] > 0.F) continue;  // keep the first return of a cell
+    range_[cell] = std::sqrt(r2);
+    index_[cell] = static_cast<std::int32_t>(i);
+    label_[cell] = kUnlabelled;
+    ++stats_.projected;
   }
-  stats_.projected = projected;
 }
 
 void FeatureExtractor::mark_ground(std::span<const LidarPoint> points) {
-  // Ring-major (sequential) walk; locals because the uint8 stores may alias any member.
-  const float* const range = range_.data();
-  const std::int32_t* const index = index_.data();
-  std::uint8_t* const ground = ground_.data();
-  const std::size_t cols = cols_;
-  const float mount = mount_rad_;
-  const float tan2 = tan2_ground_slope_;
-  const float max_slope = max_ground_slope_rad_;
-  for (std::uint32_t r = 0; r + 1 < ground_rings_; ++r) {
-    for (std::size_t lo = r * cols, hi = lo + cols, end = lo + cols; lo < end; ++lo, ++hi) {
-      if (range[lo] <= 0.F || range[hi] <= 0.F) continue;
-      const LidarPoint& a = points[static_cast<std::size_t>(index[lo])];
-      const LidarPoint& b = points[static_cast<std::size_t>(index[hi])];
+  for (std::uint32_t c = 0; c < cols_; ++c) {
+    for (std::uint32_t r = 0; r + 1 < ground_rings_; ++r) {
+      const std::size_t lo = static_cast<std::size_t>(r) * cols_ + c;
+      const std::size_t hi = lo + cols_;
+      if (range_[lo] <= 0.F || range_[hi] <= 0.F) continue;
+      const LidarPoint& a = points[static_cast<std::size_t>(index_[lo])];
+      const LidarPoint& b = points[static_cast<std::size_t>(index_[hi])];
       const float dx = b.x - a.x, dy = b.y - a.y, dz = b.z - a.z;
-      const float h2 = dx * dx + dy * dy;
-      // |atan2(dz, horizontal) - mount| <= slope; without a mount angle as a squared tangent
-      // compare (dz^2 <= tan^2 * horizontal^2), no sqrt.
-      const bool flat = mount == 0.F
-                            ? dz * dz <= tan2 * h2
-                            : std::fabs(std::atan2(dz, std::sqrt(h2)) - mount) <= max_slope;
+      const float horizontal = std::sqrt(dx * dx + dy * dy);
+      // |atan2(dz, horizontal) - mount| <= slope; without a mount angle as a tangent compare.
+      const bool flat = mount_rad_ == 0.F ? std::fabs(dz) <= tan_ground_slope_ * horizontal
+                                          : std::fabs(std::atan2(dz, horizontal) - mount_rad_) <=
+                                                max_ground_slope_rad_;
       if (flat) {
-        ground[lo] = 1;
-        ground[hi] = 1;
+        ground_[lo] = 1;
+        ground_[hi] = 1;
       }
     }
   }
-  // Only the cells of the ground rings can be marked.
-  const std::size_t ground_cells = static_cast<std::size_t>(ground_rings_) * cols_;
-  for (std::size_t cell = 0; cell < ground_cells; ++cell) {
+  for (std::size_t cell = 0; cell < ground_.size(); ++cell) {
     if (ground_[cell] != 0) {
       label_[cell] = kNoSegment;
       ++stats_.ground;
     }
   }
+}
+
+FeaturePoint FeatureExtractor::to_feature(const LidarPoint& p) const {
+  FeaturePoint f;
+  f.x = p.x;
+  f.y = p.y;
+  f.z = p.z;
+  f.intensity = p.intensity;
+  f.time_ns = p.time_ns;
+  f.ring = p.ring;
+  return f;
 }
 
 void FeatureExtractor::extract(std::span<const LidarPoint> points, FeatureSet& out) {

@@ -10,50 +10,43 @@
 namespace lins::estimator {
 
 void FeatureExtractor::compute_curvature() {
-  // c = (sum of the 10 neighbours - 10 r)^2 = (window sum of 11 - 11 r)^2 with a running
-  // window sum in double: sums of up to 12 float ranges in [0.1 m, 1 km] are exact in double,
-  // so the running sum never drifts and no per-point branch or inner loop is needed.
-  const std::size_t n = seg_size_;
-  std::fill_n(picked_.begin(), n, std::uint8_t{0});
-  std::fill_n(kind_.begin(), n, std::int8_t{0});
-  std::fill_n(curvature_.begin(), n, 0.F);
-  if (n < 11) return;
-  double window = 0.0;
-  for (std::size_t k = 0; k < 11; ++k) window += static_cast<double>(seg_[k].range);
-  for (std::size_t i = 5; i + 5 < n; ++i) {
-    const auto diff = static_cast<float>(window - 11.0 * static_cast<double>(seg_[i].range));
-    curvature_[i] = diff * diff;
-    if (i + 6 < n) {
-      window += static_cast<double>(seg_[i + 6].range) - static_cast<double>(seg_[i - 5].range);
+  const auto n = static_cast<std::int32_t>(seg_size_);
+  for (std::int32_t i = 0; i < n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    picked_[ui] = 0;
+    kind_[ui] = 0;
+    curvature_[ui] = 0.F;
+    if (i < 5 || i + 5 >= n) continue;
+    float diff = -10.F * seg_[ui].range;
+    for (std::int32_t k = -5; k <= 5; ++k) {
+      if (k != 0) diff += seg_[static_cast<std::size_t>(i + k)].range;
     }
+    curvature_[ui] = diff * diff;
   }
 }
 
 void FeatureExtractor::reject_unreliable() {
-  // Locals because the uint8 stores to picked may alias any member.
   const auto n = static_cast<std::int32_t>(seg_size_);
   const float gap = params_.occlusion_gap;
   const float ratio = params_.parallel_ratio;
-  const SegPoint* const seg = seg_.data();
-  std::uint8_t* const picked = picked_.data();
   for (std::int32_t i = 5; i + 6 < n; ++i) {
     const auto ui = static_cast<std::size_t>(i);
-    const float d1 = seg[ui].range;
-    const float d2 = seg[ui + 1].range;
+    const float d1 = seg_[ui].range;
+    const float d2 = seg_[ui + 1].range;
     const int col_diff =
-        std::abs(static_cast<int>(seg[ui + 1].col) - static_cast<int>(seg[ui].col));
+        std::abs(static_cast<int>(seg_[ui + 1].col) - static_cast<int>(seg_[ui].col));
     if (col_diff < 10) {
       // Occlusion: the farther side of a depth jump is hidden from the next scan's viewpoint.
       if (d1 - d2 > gap) {
-        for (std::int32_t k = 0; k <= 5; ++k) picked[static_cast<std::size_t>(i - k)] = 1;
+        for (std::int32_t k = 0; k <= 5; ++k) picked_[static_cast<std::size_t>(i - k)] = 1;
       } else if (d2 - d1 > gap) {
-        for (std::int32_t k = 1; k <= 6; ++k) picked[static_cast<std::size_t>(i + k)] = 1;
+        for (std::int32_t k = 1; k <= 6; ++k) picked_[static_cast<std::size_t>(i + k)] = 1;
       }
     }
     // Beam nearly parallel to the surface: both neighbours far in range.
-    const float dprev = std::fabs(seg[ui - 1].range - d1);
+    const float dprev = std::fabs(seg_[ui - 1].range - d1);
     const float dnext = std::fabs(d2 - d1);
-    if (dprev > ratio * d1 && dnext > ratio * d1) picked[ui] = 1;
+    if (dprev > ratio * d1 && dnext > ratio * d1) picked_[ui] = 1;
   }
 }
 
@@ -142,12 +135,10 @@ void FeatureExtractor::select_sector(std::int32_t sp, std::int32_t ep,
     out.flat.push_back(to_feature(points[static_cast<std::size_t>(seg_[uk].point)]));
     suppress_neighbours(k);
   }
-  const std::int8_t* const kind = kind_.data();
-  const SegPoint* const seg = seg_.data();
   for (std::int32_t k = sp; k <= ep; ++k) {
     const auto uk = static_cast<std::size_t>(k);
-    if (kind[uk] <= 0) {
-      less_flat_candidates_.push_back(to_feature(points[static_cast<std::size_t>(seg[uk].point)]));
+    if (kind_[uk] <= 0) {
+      less_flat_candidates_.push_back(to_feature(points[static_cast<std::size_t>(seg_[uk].point)]));
     }
   }
 }

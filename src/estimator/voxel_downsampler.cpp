@@ -12,14 +12,10 @@ struct VoxelKey {
   bool operator==(const VoxelKey&) const = default;
 };
 
-// floor() for voxel indices without the libm call: truncate, then step down for negatives.
-std::int32_t floor_index(float v) {
-  const auto t = static_cast<std::int32_t>(v);
-  return t - static_cast<std::int32_t>(v < static_cast<float>(t));
-}
-
 VoxelKey key_of(const FeaturePoint& p, float inv) {
-  return VoxelKey{floor_index(p.x * inv), floor_index(p.y * inv), floor_index(p.z * inv), p.ring};
+  return VoxelKey{static_cast<std::int32_t>(std::floor(p.x * inv)),
+                  static_cast<std::int32_t>(std::floor(p.y * inv)),
+                  static_cast<std::int32_t>(std::floor(p.z * inv)), p.ring};
 }
 
 }  // namespace

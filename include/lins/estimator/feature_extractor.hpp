@@ -64,16 +64,7 @@ class FeatureExtractor {
   void select_sector(std::int32_t sp, std::int32_t ep, std::span<const LidarPoint> points,
                      FeatureSet& out);
   void suppress_neighbours(std::int32_t k);
-  [[nodiscard]] static FeaturePoint to_feature(const LidarPoint& p) noexcept {
-    FeaturePoint f;
-    f.x = p.x;
-    f.y = p.y;
-    f.z = p.z;
-    f.intensity = p.intensity;
-    f.time_ns = p.time_ns;
-    f.ring = p.ring;
-    return f;
-  }
+  [[nodiscard]] FeaturePoint to_feature(const LidarPoint& p) const;
 
   FeatureParams params_;
   std::size_t max_points_ = 0;  ///< points of a scan beyond this are ignored
@@ -82,7 +73,6 @@ class FeatureExtractor {
   std::uint32_t ground_rings_ = 0;
   float max_ground_slope_rad_ = 0.F;
   float tan_ground_slope_ = 0.F;
-  float tan2_ground_slope_ = 0.F;
   float mount_rad_ = 0.F;
   // Segmentation thresholds: pair connected if (d1 - d2 cos a) < d2 sin a cot(theta).
   float h_cos_ = 0.F, h_sin_cot_ = 0.F;
@@ -94,6 +84,7 @@ class FeatureExtractor {
   std::vector<std::int32_t> label_;
   std::vector<std::uint8_t> ground_;
   std::vector<std::int32_t> queue_;
+  std::vector<std::uint8_t> ring_hit_;
 
   // Segmented cloud and per-point feature bookkeeping.
   std::vector<SegPoint> seg_;
