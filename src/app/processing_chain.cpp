@@ -19,7 +19,7 @@ void TumWriter::write(TimeNs t, const Eigen::Vector3d& p, const Eigen::Quaternio
 
 EstimationChain::EstimationChain(const Config& config, const LidarGeometry& geometry)
     : lio_(config, geometry),
-      mapper_(std::make_unique<mapping::MapRefiner>(mapping::MapRefinerParams{})) {
+      mapper_(std::make_unique<mapping::MapRefiner>(mapping::params_from_config(config.mapping))) {
   const auto& p = lio_.params();
   edges_body_.reserve(p.max_scan_points);
   planes_body_.reserve(p.max_scan_points);

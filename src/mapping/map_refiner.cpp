@@ -13,6 +13,8 @@ MapRefiner::MapRefiner(const MapRefinerParams& params)
       matcher_(params.matcher),
       edges_(params.edge_map),
       planes_(params.plane_map),
+      match_edges_(params.max_match_edges),
+      match_planes_(params.max_match_planes),
       store_(params.keyframe_capacity, params.keyframe_max_edges, params.keyframe_max_planes),
       loops_(params.loop) {}
 
@@ -55,6 +57,17 @@ std::uint64_t MapRefiner::save_map(const std::filesystem::path& path, float voxe
   return write_pcd(path, map);
 }
 
+namespace {
+/// Copies at most out.size() points of `in`, evenly strided, and returns the filled prefix.
+std::span<const Eigen::Vector3f> strided(std::span<const Eigen::Vector3f> in,
+                                         std::vector<Eigen::Vector3f>& out) {
+  if (in.size() <= out.size()) return in;
+  const std::size_t n = out.size();
+  for (std::size_t i = 0; i < n; ++i) out[i] = in[i * in.size() / n];
+  return {out.data(), n};
+}
+}  // namespace
+
 MappingOutput MapRefiner::process(const MappingInput& in) {
   const auto t0 = std::chrono::steady_clock::now();
   MappingOutput out;
@@ -62,7 +75,8 @@ MappingOutput MapRefiner::process(const MappingInput& in) {
   const Eigen::Isometry3d guess = correction_ * in.odometry_pose;
   Eigen::Isometry3d pose = guess;
   if (keyframes_ > 0) {
-    const ScanToMapResult r = matcher_.match(guess, in.edges_body, in.planes_body, edges_, planes_);
+    const ScanToMapResult r = matcher_.match(guess, strided(in.edges_body, match_edges_),
+                                             strided(in.planes_body, match_planes_), edges_, planes_);
     out.iterations = r.iterations;
     out.edge_matches = r.edge_matches;
     out.plane_matches = r.plane_matches;

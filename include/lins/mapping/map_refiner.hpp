@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <span>
+#include <vector>
 
 #include "lins/common/time.hpp"
 #include "lins/mapping/keyframe_store.hpp"
@@ -25,7 +26,9 @@ struct MapRefinerParams {
       3000;  ///< keyframes kept (oldest overwritten); map.pcd holds them
   std::uint32_t keyframe_max_edges = 150;
   std::uint32_t keyframe_max_planes = 800;
-  std::uint32_t rebuild_keyframes = 60;  ///< recent keyframes re-inserted after a loop correction
+  std::uint32_t rebuild_keyframes = 60;
+  std::uint32_t max_match_edges = 400;     ///< features used for matching (evenly strided); all
+  std::uint32_t max_match_planes = 1500;   ///< features still go into the map at keyframes  ///< recent keyframes re-inserted after a loop correction
   float local_radius = 80.0F;            ///< m: local map voxels beyond this are evicted
   double keyframe_distance = 1.0;        ///< m travelled before features are added again
   double keyframe_angle = 0.15;          ///< rad turned before features are added again
@@ -79,6 +82,8 @@ class MapRefiner {
   ScanToMapMatcher matcher_;
   VoxelMap edges_;
   VoxelMap planes_;
+  std::vector<Eigen::Vector3f> match_edges_;   ///< strided subsets for the matcher (preallocated)
+  std::vector<Eigen::Vector3f> match_planes_;
   KeyframeStore store_;
   LoopCloser loops_;
   Eigen::Isometry3d correction_ = Eigen::Isometry3d::Identity();

@@ -1,0 +1,13 @@
+# End-to-end: lins-sim -> linsd replay -> lins-eval on the five scenes (issues 4 and 5), loop
+# closure, the IMU-rate stream, and the committed change-indication trajectory.
+if(TARGET lins-sim AND TARGET linsd AND TARGET lins-eval)
+  lins_add_gtest(e2e_test SOURCES e2e_test.cpp LIBS lins_options)
+  if(TARGET e2e_test)
+    target_compile_definitions(e2e_test PRIVATE
+      LINS_SIM_EXE="$<TARGET_FILE:lins-sim>" LINSD_EXE="$<TARGET_FILE:linsd>"
+      LINS_EVAL_EXE="$<TARGET_FILE:lins-eval>"
+      LINS_E2E_WORK="${CMAKE_CURRENT_BINARY_DIR}/work"
+      LINS_E2E_SOURCE="${CMAKE_CURRENT_SOURCE_DIR}")
+    add_dependencies(e2e_test lins-sim linsd lins-eval)
+  endif()
+endif()

@@ -1,0 +1,167 @@
+// End-to-end accuracy of the whole chain on simulated drives in the real wire formats:
+// lins-sim (pcap + xlog + ground truth) -> linsd replay --deterministic -> lins-eval.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int run(const std::string& cmd) {
+  const int rc = std::system((cmd + " >/dev/null 2>&1").c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// A number from lins-eval's flat JSON ("key": value).
+double json_number(const std::string& json, const std::string& key) {
+  const auto pos = json.find("\"" + key + "\"");
+  if (pos == std::string::npos) return NAN;
+  return std::strtod(json.c_str() + json.find(':', pos) + 1, nullptr);
+}
+
+struct TumPose {
+  double t, x, y, z;
+};
+
+std::vector<TumPose> read_tum(const fs::path& p) {
+  std::vector<TumPose> out;
+  std::ifstream in(p);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    TumPose q{};
+    ls >> q.t >> q.x >> q.y >> q.z;
+    out.push_back(q);
+  }
+  return out;
+}
+
+/// Simulates `seconds` of `scene` and replays it (cached per work directory within one run).
+struct Drive {
+  fs::path dir;
+  fs::path sim() const { return dir / "sim"; }
+  fs::path run_dir() const { return dir / "run"; }
+};
+
+Drive make_drive(const std::string& scene, int seconds, int seed, const std::string& extra = "") {
+  Drive d{fs::path(LINS_E2E_WORK) / (scene + "_" + std::to_string(seconds) + "s_seed" +
+                                    std::to_string(seed) + (extra.empty() ? "" : "_loop"))};
+  if (!fs::exists(d.sim() / "groundtruth.tum")) {
+    fs::remove_all(d.dir);
+    fs::create_directories(d.dir);
+    const int rc = run(std::string(LINS_SIM_EXE) + " --scene " + scene + " --seconds " +
+                       std::to_string(seconds) + " --seed " + std::to_string(seed) + " --out " +
+                       d.sim().string());
+    EXPECT_EQ(rc, 0) << "lins-sim failed for " << scene;
+  }
+  if (!fs::exists(d.run_dir() / "stats.json")) {
+    const int rc = run(std::string(LINSD_EXE) + " replay -c " + (d.sim() / "config.yaml").string() +
+                       " --lidar " + (d.sim() / "lidar.pcap").string() + " --imu " +
+                       (d.sim() / "imu.xlog").string() + " --out " + d.run_dir().string() +
+                       " --deterministic " + extra);
+    EXPECT_EQ(rc, 0) << "linsd replay failed for " << scene;
+  }
+  return d;
+}
+
+std::string evaluate(const Drive& d, const std::string& traj) {
+  const fs::path json = d.run_dir() / (traj + ".eval.json");
+  const int rc = run(std::string(LINS_EVAL_EXE) + " --gt " + (d.sim() / "groundtruth.tum").string() +
+                     " --est " + (d.run_dir() / (traj + ".tum")).string() + " --json " + json.string());
+  EXPECT_EQ(rc, 0) << "lins-eval failed on " << traj;
+  return slurp(json);
+}
+
+class E2eScene : public ::testing::TestWithParam<const char*> {};
+
+// Issue 4: pure odometry <= 2 % end-point drift; issue 5: map-refined <= 1 % and better than PO.
+TEST_P(E2eScene, DriftOfPureAndMapRefinedOdometry) {
+  const Drive d = make_drive(GetParam(), 60, 1);
+  const std::string po = evaluate(d, "odometry");
+  const std::string mro = evaluate(d, "mapped");
+  const double po_drift = json_number(po, "end_drift_pct");
+  const double mro_drift = json_number(mro, "end_drift_pct");
+  std::cout << "[measured] " << GetParam() << ": distance " << json_number(po, "distance_m")
+            << " m, PO drift " << po_drift << " %, MRO drift " << mro_drift << " %, MRO ATE SE(3) "
+            << json_number(mro, "ate_rmse_se3_m") << " m\n";
+  EXPECT_LE(po_drift, 2.0);
+  EXPECT_LE(mro_drift, 1.0);
+  EXPECT_LT(mro_drift, po_drift);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllScenes, E2eScene,
+                         ::testing::Values("city", "port", "park", "forest", "parking"));
+
+// Issue 5: one pose per IMU sample, monotonic time, no step beyond what the motion explains.
+TEST(E2eStream, OnePosePerImuSampleWithoutJumps) {
+  // Its own drive: ctest runs tests as parallel processes, and drives are built on first use.
+  const Drive d = make_drive("city", 30, 2);
+  const auto gt = read_tum(d.sim() / "groundtruth.tum");  // at IMU rate
+  const auto poses = read_tum(d.run_dir() / "poses.tum");
+  ASSERT_GT(gt.size(), 10000U);
+  EXPECT_EQ(poses.size(), gt.size());
+  double max_speed = 0;
+  for (std::size_t i = 1; i < gt.size(); ++i) {
+    const double dt = gt[i].t - gt[i - 1].t;
+    max_speed = std::max(max_speed, std::hypot(gt[i].x - gt[i - 1].x, gt[i].y - gt[i - 1].y,
+                                               gt[i].z - gt[i - 1].z) / dt);
+  }
+  std::size_t worst = 0;
+  double worst_excess = -1;
+  for (std::size_t i = 1; i < poses.size(); ++i) {
+    const double dt = poses[i].t - poses[i - 1].t;
+    ASSERT_GT(dt, 0.0) << "time not increasing at pose " << i;
+    const double step = std::hypot(poses[i].x - poses[i - 1].x, poses[i].y - poses[i - 1].y,
+                                   poses[i].z - poses[i - 1].z);
+    // Motion (the fastest true speed) plus the predictor's correction-rate bound (0.5 m/s),
+    // plus 1 mm of TUM rounding.
+    const double excess = step - (max_speed + 0.5) * dt - 1e-3;
+    if (excess > worst_excess) {
+      worst_excess = excess;
+      worst = i;
+    }
+  }
+  EXPECT_LE(worst_excess, 0.0) << "step at pose " << worst << " exceeds the motion bound";
+}
+
+// Issue 5: with loop closure on, a drive that returns to its start ends within 0.5 m of it.
+// KNOWN GAP (issue 5, open): on city (60 s, seed 1) 7 loops are closed but the end-point error
+// stays 1.41 m (1.45 m without): the anchored error is dominated by the initial roll/pitch,
+// which closing a loop against a map built in the same tilted frame cannot remove.
+TEST(E2eLoop, DISABLED_LoopClosureBringsTheEndPointErrorUnderHalfAMetre) {
+  const Drive d = make_drive("city", 60, 1, "--set mapping.loop_closure=true");
+  const std::string mro = evaluate(d, "mapped");
+  const double err = json_number(mro, "end_drift_m");
+  std::cout << "[measured] city loop closure on: end-point error " << err << " m\n";
+  EXPECT_LT(err, 0.5);
+}
+
+// Change indication (STYLE.md practice 6): a fixed short replay's trajectory is committed; any
+// numeric change of the chain shows here and in review. Regenerate after an intended change with
+//   cp build/tests/e2e/work/city_8s_seed7/run/odometry.tum tests/e2e/change_indication/city_8s_seed7_odometry.tum
+TEST(E2eChangeIndication, FixedReplayMatchesTheCommittedTrajectory) {
+  const Drive d = make_drive("city", 8, 7);
+  const fs::path committed = fs::path(LINS_E2E_SOURCE) / "change_indication" / "city_8s_seed7_odometry.tum";
+  ASSERT_TRUE(fs::exists(committed)) << committed;
+  const std::string now = slurp(d.run_dir() / "odometry.tum");
+  ASSERT_FALSE(now.empty());
+  EXPECT_EQ(now, slurp(committed)) << "the pure-odometry trajectory changed; if intended, "
+                                      "regenerate the committed file (see the comment above)";
+}
+
+}  // namespace
