@@ -50,13 +50,9 @@ else
   echo "== clang not found: fuzzers skipped"
 fi
 
-echo "== ThreadSanitizer: pipeline tests"
+echo "== ThreadSanitizer: rings and pools (threaded stress tests)"
 cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLINS_SANITIZE=thread \
   -DLINS_BUILD_BENCHMARKS=OFF >/dev/null
-if cmake --build build-tsan --target help | grep -q '^pipeline_test:'; then
-  cmake --build build-tsan -j"$jobs" --target pipeline_test
-  TSAN_OPTIONS="halt_on_error=1" ctest --test-dir build-tsan -R pipeline --output-on-failure -j1
-else
-  echo "no pipeline_test target yet"
-fi
+cmake --build build-tsan -j"$jobs" --target pipeline_ring_test
+TSAN_OPTIONS="halt_on_error=1" ctest --test-dir build-tsan -R pipeline_ring_test --output-on-failure -j1
 echo "== all test stages passed"

@@ -2,9 +2,10 @@
 set(LINS_NODE_MODULES "/opt/lins-node/node_modules" CACHE PATH
     "node_modules holding node-mavlink (independent MAVLink decoder for pipeline_test)")
 
+# The lock-free parts on their own, so the ThreadSanitizer stage builds only lins_pipeline.
+lins_add_gtest(pipeline_ring_test SOURCES spsc_ring_test.cpp object_pool_test.cpp LIBS lins_pipeline)
+
 set(pipeline_test_sources
-  spsc_ring_test.cpp
-  object_pool_test.cpp
   pose_message_test.cpp
   mavlink_test.cpp
   publisher_test.cpp
