@@ -32,7 +32,8 @@ if(LINS_SANITIZE STREQUAL "address")
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 elseif(LINS_SANITIZE STREQUAL "thread")
-  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer
+                      $<$<CXX_COMPILER_ID:GNU>:-Wno-tsan>)  # Boost.Asio's fences: a GCC note, not a race
   add_link_options(-fsanitize=thread)
 elseif(NOT LINS_SANITIZE STREQUAL "")
   message(FATAL_ERROR "LINS_SANITIZE must be '', 'address' or 'thread'")
