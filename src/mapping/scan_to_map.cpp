@@ -19,6 +19,18 @@ Eigen::Matrix3d so3_exp(const Eigen::Vector3d& w) {
   return Eigen::AngleAxisd(th, w / th).toRotationMatrix();
 }
 
+/// Centroid and scatter matrix of the neighbours.
+void spread(const Neighbours& nb, Eigen::Vector3d& c, Eigen::Matrix3d& cov) {
+  c.setZero();
+  for (int i = 0; i < nb.count; ++i) c += nb.points[static_cast<std::size_t>(i)].cast<double>();
+  c /= nb.count;
+  cov.setZero();
+  for (int i = 0; i < nb.count; ++i) {
+    const Eigen::Vector3d d = nb.points[static_cast<std::size_t>(i)].cast<double>() - c;
+    cov.noalias() += d * d.transpose();
+  }
+}
+
 }  // namespace
 
 // Residual r along unit direction `dir` at world point R p_b + t. With the right perturbation
@@ -46,14 +58,9 @@ void ScanToMapMatcher::accumulate_edges(const Eigen::Isometry3d& pose,
     const Eigen::Vector3d pw = pose * p_body;
     map.nearest(pw.cast<float>(), 5, params_.max_neighbour_dist, nb);
     if (nb.count < 5) continue;
-    Eigen::Vector3d c = Eigen::Vector3d::Zero();
-    for (int i = 0; i < nb.count; ++i) c += nb.points[static_cast<std::size_t>(i)].cast<double>();
-    c /= nb.count;
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (int i = 0; i < nb.count; ++i) {
-      const Eigen::Vector3d d = nb.points[static_cast<std::size_t>(i)].cast<double>() - c;
-      cov.noalias() += d * d.transpose();
-    }
+    Eigen::Vector3d c;
+    Eigen::Matrix3d cov;
+    spread(nb, c, cov);
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
     const Eigen::Vector3d ev = es.eigenvalues();                                 // ascending
     if (ev(2) < static_cast<double>(params_.edge_line_ratio) * ev(1)) continue;  // not a line
@@ -78,14 +85,9 @@ void ScanToMapMatcher::accumulate_planes(const Eigen::Isometry3d& pose,
     if (nb.count < 5) continue;
     // Plane through the neighbours' centroid, normal = direction of least spread. (LOAM's
     // n.x + 1 = 0 least-squares form breaks down for planes through the map origin.)
-    Eigen::Vector3d c = Eigen::Vector3d::Zero();
-    for (int i = 0; i < nb.count; ++i) c += nb.points[static_cast<std::size_t>(i)].cast<double>();
-    c /= nb.count;
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (int i = 0; i < nb.count; ++i) {
-      const Eigen::Vector3d q = nb.points[static_cast<std::size_t>(i)].cast<double>() - c;
-      cov.noalias() += q * q.transpose();
-    }
+    Eigen::Vector3d c;
+    Eigen::Matrix3d cov;
+    spread(nb, c, cov);
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
     es.computeDirect(cov);
     const Eigen::Vector3d n = es.eigenvectors().col(0).normalized();
