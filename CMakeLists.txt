@@ -74,8 +74,6 @@ if(LINS_BUILD_TESTS OR LINS_BUILD_BENCHMARKS OR LINS_BUILD_FUZZERS)
   add_subdirectory(tests)
 endif()
 
-# Install: binaries come from their own CMakeLists; config and the unit from here.
-install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_SYSCONFDIR}/linsd FILES_MATCHING PATTERN "*.yaml")
 if(EXISTS "${PROJECT_SOURCE_DIR}/systemd/CMakeLists.txt")
   add_subdirectory(systemd)
 endif()

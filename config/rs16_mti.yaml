@@ -52,3 +52,81 @@ mapping:
   keyframe_distance: 1          # m travelled between map keyframes
   keyframe_angle_deg: 8.6       # deg turned between map keyframes
   map_path: "map.pcd"           # map written by linsd run on SIGUSR1 and at shutdown
+
+estimator:                      # LIO: feature extraction + robocentric iterated ESKF (docs/estimator.md)
+  features:
+    columns: 0                  # count; range-image width (0 = from the lidar geometry)
+    min_range: 0.5              # m; closer points are not used for features
+    max_range: 120              # m; farther points are not used for features
+    ground_max_elevation_deg: 0 # deg; rings below this elevation are ground candidates
+    ground_max_slope_deg: 10    # deg; steepest ground slope between adjacent rings
+    sensor_mount_angle_deg: 0   # deg; lidar pitch on the vehicle (ground test)
+    ground_column_stride: 5     # count; keep every n-th ground column as a planar candidate
+    segment_theta_deg: 60       # deg; LeGO-LOAM segmentation angle criterion
+    segment_min_points: 30      # count; a cluster this large is always kept
+    segment_valid_points: 5     # count; a smaller cluster is kept if it has this many points ...
+    segment_valid_rings: 3      # count; ... on at least this many rings
+    sectors: 6                  # count; sectors per ring for the feature quotas
+    max_sharp: 2                # count per sector; sharp (edge) features
+    max_less_sharp: 20          # count per sector; less-sharp features (includes the sharp ones)
+    max_flat: 4                 # count per sector; flat (planar) features
+    edge_threshold: 0.1         # curvature (dimensionless) above which a point is an edge
+    surf_threshold: 0.1         # curvature (dimensionless) below which a point is planar
+    occlusion_gap: 0.3          # m; range jump between neighbours marking an occlusion
+    parallel_ratio: 0.02        # ratio; relative range step marking a beam-parallel surface
+    less_flat_voxel: 0.2        # m; voxel of the less-flat downsampling
+  filter:
+    max_iterations: 5           # count; iterations of the iterated update (paper Eq. (12)-(17))
+    converge_translation: 0.001 # m; iteration step below which the update has converged
+    converge_rotation: 0.0001   # rad; iteration step below which the update has converged
+    lidar_noise_std: 0.05       # m; std of a point-to-edge/plane distance (M_k)
+    huber_delta: 0.1            # m; residual beyond which the Huber weight falls off
+    max_residual: 1             # m; correspondences with a larger distance are dropped
+    neighbor_voxel: 1           # m; cell of the voxel hash over the previous scan (>= max_neighbor_distance)
+    max_neighbor_distance: 1    # m; farthest neighbour of a correspondence
+    plane_tolerance: 0.05       # m; neighbours must lie this close to their plane
+    edge_tolerance: 0.05        # m; neighbours must lie this close to their line
+    research_distance: 0.05     # m; a feature moved more than this between iterations is matched again (0 = always)
+    min_correspondences: 30     # count; fewer matches: the scan is not used (IMU only)
+    degeneracy_min_eigen: 400   # 1/m^2; lidar information eigenvalue below which a direction is degenerate
+    lidar_update: true          # apply the lidar update (false: IMU only, for tests)
+    init_velocity_std: 0.05     # m/s; initial velocity std (stationary start)
+    init_velocity_std_moving: 2 # m/s; initial velocity std (moving start, and after a reset)
+    init_accel_bias_std: 0.05   # m/s^2; initial accelerometer bias std
+    init_gyro_bias_std: 0.002   # rad/s; initial gyroscope bias std (stationary start)
+    init_gyro_bias_std_moving: 0.01  # rad/s; initial gyroscope bias std (moving start)
+    init_gravity_std: 0.05      # m/s^2; initial gravity std (stationary start)
+    init_gravity_std_moving: 0.2  # m/s^2; initial gravity std (moving start)
+    max_speed: 40               # m/s; faster = divergence (reset)
+    max_step_translation: 5     # m; larger motion between two scans = divergence (reset)
+    max_rms_residual: 0.5       # m; larger weighted RMS residual after the update = divergence (reset)
+    max_covariance: 10000       # SI units of each state; a larger error-state variance = divergence (reset)
+    consistency_window: 20      # scans; window of the lidar/IMU consistency test (NIS)
+    max_mean_nis: 5             # NIS per degree of freedom (1 = consistent); above: lidar and IMU disagree, poses degraded
+  init:
+    window_s: 1                 # s; IMU averaging window of the start-up
+    gravity: 9.81               # m/s^2; local gravity magnitude
+    stationary_gyro_std: 0.01   # rad/s; gyro std below which the start is stationary
+    stationary_accel_std: 0.05  # m/s^2; accelerometer std below which the start is stationary
+    accel_bias: [0, 0, 0]       # m/s^2; [x, y, z] accelerometer bias from an off-line calibration
+  max_scan_points: 80000        # count; points per scan the estimator buffers hold
+  imu_buffer: 4096              # count; IMU samples kept between two scans
+  max_imu_gap_s: 0.05           # s; longer IMU intervals are counted as gaps
+
+realtime:                       # each setting degrades to a logged warning when not permitted
+  mlockall: false               # lock all memory at start-up (RLIMIT_MEMLOCK / CAP_IPC_LOCK)
+  lidar_rx:                     # lidar receive thread
+    cpu: -1                     # CPU to pin the thread to; -1 = not pinned
+    priority: 0                 # SCHED_FIFO 1..99 (CAP_SYS_NICE, granted by the unit); 0 = normal
+  imu_rx:                       # IMU receive thread
+    cpu: -1
+    priority: 0
+  estimator:                    # odometry thread (features + iterated ESKF)
+    cpu: -1
+    priority: 0
+  mapping:                      # map refinement: keep it below the estimator and output
+    cpu: -1
+    priority: 0
+  output:                       # IMU-rate pose output (latency-critical)
+    cpu: -1
+    priority: 0

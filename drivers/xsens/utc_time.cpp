@@ -1,5 +1,7 @@
 #include "drivers/xsens/utc_time.hpp"
 
+#include <limits>
+
 namespace lins::xsens {
 namespace {
 
@@ -31,6 +33,12 @@ std::optional<TimeNs> utc_fields_to_time_ns(const UtcTimeFields& f) noexcept {
   }
   const std::int64_t days = days_from_civil(f.year, f.month, f.day);
   const std::int64_t secs = days * 86400 + f.hour * 3600 + f.minute * 60 + f.second;
+  // TimeNs spans 1677-09-21 .. 2262-04-11: a year field beyond that (uint16 allows 65535) would
+  // overflow the multiplication (found by fuzz_mtdata2).
+  constexpr std::int64_t kMaxSecs = std::numeric_limits<TimeNs>::max() / kNsPerSec - 1;
+  if (secs > kMaxSecs || secs < -kMaxSecs) {
+    return std::nullopt;
+  }
   return secs * kNsPerSec + static_cast<TimeNs>(f.nanoseconds);
 }
 

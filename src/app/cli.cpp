@@ -32,7 +32,7 @@ po::options_description replay_options(CliOptions& o, std::string& speed) {
 }
 
 po::options_description run_options(CliOptions& o, std::string& threads) {
-  po::options_description d("run options (until realtime.* config keys exist)");
+  po::options_description d("run options (override the config file's realtime.* keys)");
   d.add_options()(
       "threads", po::value(&threads),
       "CPU/priority per thread: lidar_rx=0:80,imu_rx=0:80,estimator=1:60,mapping=1,output=0:70")(

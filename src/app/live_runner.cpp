@@ -39,29 +39,47 @@ io::UdpSourceOptions udp_options(const LidarConfig& l, std::uint16_t port) {
   return u;
 }
 
-/// Drives the Xsens configurator (GoToConfig, SetOutputConfiguration, GoToMeasurement) from the
-/// imu_rx thread: device replies in, commands out through the serial port.
-class DeviceSetup {
+/// The serial port with the Xsens configurator (GoToConfig, SetOutputConfiguration,
+/// GoToMeasurement) in front: each time the port (re)opens the device is configured; replies
+/// come from the bytes read, commands go out through the port, and reply timeouts advance on
+/// every read, also when nothing arrives (a device in config mode sends no data).
+class ConfiguredSerial final : public io::Source {
  public:
-  DeviceSetup(const ImuConfig& imu, io::SerialSource& serial)
-      : serial_(serial), enabled_(imu.configure_device), configurator_(settings(imu)) {
-    if (enabled_) configurator_.start(steady_now());
-    flush();
-  }
+  ConfiguredSerial(const ImuConfig& imu, io::SerialSource& serial)
+      : serial_(serial), enabled_(imu.configure_device), configurator_(settings(imu)) {}
 
-  void on_record(io::SourceRecord& r, ImuFrontEnd& /*fe*/) {
-    if (!enabled_ || configurator_.done() || configurator_.failed()) return;
-    framer_.push(r.data,
-                 [this](const xsens::XbusFrame& f) { configurator_.on_frame(f, steady_now()); });
+  io::ReadStatus read(io::SourceRecord& out, std::chrono::milliseconds timeout) override {
+    const io::ReadStatus st = serial_.read(out, timeout);
+    if (!enabled_) return st;
+    const bool open = serial_.is_open();
+    if (open && !was_open_) {
+      framer_.reset();
+      configurator_.start(steady_now());
+      spdlog::info("xsens: configuring the device on {}", serial_.name());
+      reported_ = false;
+    }
+    was_open_ = open;
+    if (!open || reported_) return st;
+    if (st == io::ReadStatus::kOk) {
+      framer_.push(out.data, [this](const xsens::XbusFrame& f) {
+        configurator_.on_frame(f, steady_now());
+      });
+    }
     configurator_.on_time(steady_now());
-    flush();
-    if (configurator_.done())
+    const ByteSpan cmd = configurator_.take_output();
+    if (!cmd.empty() && !serial_.write(cmd)) spdlog::warn("xsens: cannot write to the device");
+    if (configurator_.done()) {
       spdlog::info("xsens: device configured ({} commands)", configurator_.commands_sent());
-    if (configurator_.failed()) {
+      reported_ = true;
+    } else if (configurator_.failed()) {
       spdlog::warn("xsens: configuration failed: {}; using the device's current outputs",
                    configurator_.failure_reason());
+      reported_ = true;
     }
+    return st;
   }
+  [[nodiscard]] std::string_view name() const override { return serial_.name(); }
+  [[nodiscard]] const io::SourceStats& stats() const override { return serial_.stats(); }
 
  private:
   static xsens::MtiConfiguratorSettings settings(const ImuConfig& imu) {
@@ -69,16 +87,30 @@ class DeviceSetup {
     s.outputs = xsens::default_imu_outputs(static_cast<std::uint16_t>(imu.rate_hz));
     return s;
   }
-  void flush() {
-    const ByteSpan out = configurator_.take_output();
-    if (!out.empty() && !serial_.write(out)) spdlog::warn("xsens: cannot write to the device");
-  }
 
   io::SerialSource& serial_;
   bool enabled_;
+  bool was_open_ = false;
+  bool reported_ = false;  ///< done or failed for this connection
   xsens::MtiConfigurator configurator_;
   xsens::XbusFramer framer_;  // a second framer: replies are parsed apart from the sample path
 };
+
+/// Writes the map next to `path` and renames it over `path`, so a crash while writing never
+/// leaves a truncated map behind. False (logged) on failure.
+bool save_map(const EstimationChain& chain, const std::filesystem::path& path) {
+  std::filesystem::path tmp = path;
+  tmp += ".tmp";
+  try {
+    const auto n = chain.mapper().save_map(tmp);
+    std::filesystem::rename(tmp, path);
+    spdlog::info("linsd: saved {} map points to {}", n, path.string());
+    return true;
+  } catch (const std::exception& e) {
+    spdlog::error("linsd: saving the map failed: {}", e.what());
+    return false;
+  }
+}
 
 }  // namespace
 
@@ -94,13 +126,12 @@ int run_live(const CliOptions& o, const Config& c) {
   so.baud = c.imu.baud;
   so.require_at_start = false;  // a device that appears later is picked up (reconnects)
   io::SerialSource serial(so);
-  DeviceSetup setup(c.imu, serial);
+  ConfiguredSerial imu(c.imu, serial);
 
   PipelineOptions po;
   po.live = true;
   po.realtime = o.realtime;
   po.lidar_aux = &aux;
-  po.on_imu_record = [&setup](io::SourceRecord& r, ImuFrontEnd& fe) { setup.on_record(r, fe); };
   PipelineSinks sinks;
   sinks.publisher = &publisher;
   sinks.notifier = &notifier;
@@ -111,15 +142,15 @@ int run_live(const CliOptions& o, const Config& c) {
   notifier.ready();
   std::filesystem::path state_dir;
   if (const char* d = std::getenv("STATE_DIRECTORY")) state_dir = d;
-  run_threaded_pipeline(
-      c, po, lidar, serial, sinks, g_stop, stats, [&state_dir](const EstimationChain& chain) {
-        if (state_dir.empty()) return;
-        const auto n = chain.mapper().save_map(state_dir / "map.pcd");
-        spdlog::info("linsd: saved {} map points to {}", n, (state_dir / "map.pcd").string());
-      });
+  if (state_dir.empty()) spdlog::info("linsd: no STATE_DIRECTORY: the map is not saved at exit");
+  bool saved = true;
+  run_threaded_pipeline(c, po, lidar, imu, sinks, g_stop, stats,
+                        [&state_dir, &saved](const EstimationChain& chain) {
+                          if (!state_dir.empty()) saved = save_map(chain, state_dir / "map.pcd");
+                        });
   notifier.stopping();
   spdlog::info("linsd: stopped: {}", stats.summary());
-  return 0;
+  return saved ? 0 : 1;
 }
 
 }  // namespace lins::app

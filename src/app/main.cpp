@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   }
   try {
     const lins::Config config = load_checked_config(o.config, o.set_overrides);
+    o.realtime = lins::pipeline::merge_realtime(config.realtime, o.realtime);
 #if LINSD_FULL_PIPELINE
     return o.command == Command::kRun ? run_live(o, config) : run_replay(o, config);
 #else

@@ -19,24 +19,11 @@ void TumWriter::write(TimeNs t, const Eigen::Vector3d& p, const Eigen::Quaternio
 
 EstimationChain::EstimationChain(const Config& config, const LidarGeometry& geometry)
     : lio_(config, geometry),
-      mapper_(std::make_unique<mapping::MapRefiner>(mapping::params_from_config(config.mapping))) {
-  const auto& p = lio_.params();
-  edges_body_.reserve(p.max_scan_points);
-  planes_body_.reserve(p.max_scan_points);
-}
+      mapper_(std::make_unique<mapping::MapRefiner>(mapping::params_from_config(config.mapping))),
+      job_(lio_.params().max_scan_points) {}
 
-void EstimationChain::features_to_body(const estimator::OdometryResult& r) {
-  edges_body_.clear();
-  planes_body_.clear();
-  if (r.deskewed == nullptr) return;
-  const Eigen::Isometry3f t = r.lidar_in_body.cast<float>();
-  for (const auto& f : r.deskewed->less_sharp)
-    edges_body_.push_back(t * Eigen::Vector3f(f.x, f.y, f.z));
-  for (const auto& f : r.deskewed->less_flat)
-    planes_body_.push_back(t * Eigen::Vector3f(f.x, f.y, f.z));
-}
-
-std::optional<EstimateUpdate> EstimationChain::process_scan(const Scan& scan, ScanRecord& rec) {
+std::optional<OdometryUpdate> EstimationChain::process_odometry(const Scan& scan, ScanRecord& rec,
+                                                                MappingJob& job) {
   const estimator::OdometryResult r = lio_.process_scan(scan);
   rec.timings = r.timings;
   rec.features = r.features;
@@ -46,30 +33,81 @@ std::optional<EstimateUpdate> EstimationChain::process_scan(const Scan& scan, Sc
   rec.converged = r.converged;
   if (!r.pose_valid) return std::nullopt;
 
-  features_to_body(r);
-  const mapping::MappingOutput m =
-      mapper_->process(mapping::MappingInput{r.time, r.pose, edges_body_, planes_body_});
-  rec.mapping_ns = m.process_ns;
+  // The deskewed features, lidar frame -> IMU body frame at the scan end.
+  job.time = r.time;
+  job.odometry_pose = r.pose;
+  job.edges_body.clear();
+  job.planes_body.clear();
+  if (r.deskewed != nullptr) {
+    const Eigen::Isometry3f t = r.lidar_in_body.cast<float>();
+    for (const auto& f : r.deskewed->less_sharp)
+      job.edges_body.push_back(t * Eigen::Vector3f(f.x, f.y, f.z));
+    for (const auto& f : r.deskewed->less_flat)
+      job.planes_body.push_back(t * Eigen::Vector3f(f.x, f.y, f.z));
+  }
 
-  EstimateUpdate u;
-  u.time = r.time;
-  u.odometry_pose = r.pose;
-  u.mapped_pose = m.pose;
-  u.mapped = true;
-  const Eigen::Matrix3d c = m.correction.linear();
-  u.state.time = r.time;
-  u.state.p = m.pose.translation();
-  u.state.q = Eigen::Quaterniond(m.pose.linear()).normalized();
-  u.state.v = c * r.velocity;
-  u.state.ba = r.accel_bias;
-  u.state.bg = r.gyro_bias;
-  u.state.g = m.pose.linear() * r.gravity_body;
-  u.covariance = r.pose_covariance;
-  u.reset = rec.reset;
-  u.status = rec.reset                                            ? PoseStatus::kReset
+  OdometryUpdate o;
+  o.time = r.time;
+  o.pose = r.pose;
+  o.velocity = r.velocity;
+  o.accel_bias = r.accel_bias;
+  o.gyro_bias = r.gyro_bias;
+  o.gravity_body = r.gravity_body;
+  o.covariance = r.pose_covariance;
+  o.reset = rec.reset;
+  o.status = rec.reset                                            ? PoseStatus::kReset
              : r.status == estimator::OdometryStatus::kDegenerate ? PoseStatus::kDegraded
                                                                   : PoseStatus::kTracking;
+  return o;
+}
+
+mapping::MappingOutput EstimationChain::process_mapping(const MappingJob& job) {
+  return mapper_->process(
+      mapping::MappingInput{job.time, job.odometry_pose, job.edges_body, job.planes_body});
+}
+
+std::optional<EstimateUpdate> EstimationChain::process_scan(const Scan& scan, ScanRecord& rec) {
+  const auto o = process_odometry(scan, rec, job_);
+  if (!o) return std::nullopt;
+  const mapping::MappingOutput m = process_mapping(job_);
+  rec.mapping_ns = m.process_ns;
+  (void)fuser_.on_mapping(m);  // the newest odometry is older than this scan: nothing re-issued
+  EstimateUpdate u = fuser_.on_odometry(*o);
+  u.mapped_pose = m.pose;  // = correction * PO up to rounding; mapped.tum keeps the refiner's own
   return u;
+}
+
+EstimateUpdate EstimateFuser::make(const OdometryUpdate& o, bool reset) const {
+  EstimateUpdate u;
+  u.time = o.time;
+  u.odometry_pose = o.pose;
+  u.mapped_pose = correction_ * o.pose;
+  u.mapped = mapped_;
+  u.state.time = o.time;
+  u.state.p = u.mapped_pose.translation();
+  u.state.q = Eigen::Quaterniond(u.mapped_pose.linear()).normalized();
+  u.state.v = correction_.linear() * o.velocity;
+  u.state.ba = o.accel_bias;
+  u.state.bg = o.gyro_bias;
+  u.state.g = u.mapped_pose.linear() * o.gravity_body;
+  u.covariance = o.covariance;
+  u.reset = reset;
+  // A reset is reported once, with the odometry that had it.
+  u.status = o.status == PoseStatus::kReset && !reset ? PoseStatus::kTracking : o.status;
+  return u;
+}
+
+EstimateUpdate EstimateFuser::on_odometry(const OdometryUpdate& o) {
+  newest_ = o;
+  have_odometry_ = true;
+  return make(o, o.reset);
+}
+
+std::optional<EstimateUpdate> EstimateFuser::on_mapping(const mapping::MappingOutput& m) {
+  correction_ = m.correction;
+  mapped_ = true;
+  if (!have_odometry_ || newest_.time < m.time) return std::nullopt;
+  return make(newest_, false);  // a reset was reported with the odometry already
 }
 
 pipeline::PoseSample to_pose_sample(const fusion::PublishedPose& p) {

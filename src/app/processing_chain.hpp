@@ -1,7 +1,10 @@
 // The estimation chain and the output stage, as plain objects (ARCHITECTURE.md data flow):
-//   EstimationChain: LidarInertialOdometry (PO per scan) -> MapRefiner (MRO) -> EstimateUpdate
+//   EstimationChain: LidarInertialOdometry (PO per scan) -> MapRefiner (MRO)
+//   EstimateFuser:   newest PO under the newest map correction -> EstimateUpdate
 //   OutputStage:     ImuRatePredictor at IMU rate -> PosePublisher and/or poses.tum
-// `linsd replay --deterministic` calls them from one thread; `linsd run` from one thread each.
+// `linsd replay --deterministic` calls them from one thread (EstimationChain::process_scan);
+// `linsd run` runs odometry, mapping and output on a thread each, so a slow map refinement
+// never delays the odometry or the IMU-rate output.
 #pragma once
 
 #include <Eigen/Core>
@@ -36,6 +39,51 @@ struct EstimateUpdate {
   bool mapped = false;
 };
 
+/// One scan's pure odometry (PO), as the estimator hands it to the fuser.
+struct OdometryUpdate {
+  TimeNs time = 0;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< PO: body in world
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();      ///< world frame
+  Eigen::Vector3d accel_bias = Eigen::Vector3d::Zero();
+  Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();
+  Eigen::Vector3d gravity_body = Eigen::Vector3d::Zero();
+  Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Zero();
+  PoseStatus status = PoseStatus::kTracking;
+  bool reset = false;
+};
+
+/// One scan's work for the mapping stage: the PO pose and the deskewed features in the IMU body
+/// frame. Buffers are reserved at construction (handed between threads by index).
+struct MappingJob {
+  explicit MappingJob(std::size_t capacity = 0) {
+    edges_body.reserve(capacity);
+    planes_body.reserve(capacity);
+  }
+  TimeNs time = 0;
+  Eigen::Isometry3d odometry_pose = Eigen::Isometry3d::Identity();
+  std::vector<Eigen::Vector3f> edges_body;
+  std::vector<Eigen::Vector3f> planes_body;
+};
+
+/// Publishes the newest pure odometry under the newest map correction (MRO = correction * PO):
+/// between map updates the odometry carries the pose, and a late map result re-issues the
+/// newest odometry under its correction.
+class EstimateFuser {
+ public:
+  [[nodiscard]] EstimateUpdate on_odometry(const OdometryUpdate& o);
+  /// A refinement finished; returns the newest odometry under the new correction when that
+  /// odometry is not older than the refined scan (otherwise the next on_odometry applies it).
+  [[nodiscard]] std::optional<EstimateUpdate> on_mapping(const mapping::MappingOutput& m);
+
+ private:
+  [[nodiscard]] EstimateUpdate make(const OdometryUpdate& o, bool reset) const;
+
+  Eigen::Isometry3d correction_ = Eigen::Isometry3d::Identity();
+  bool mapped_ = false;
+  bool have_odometry_ = false;
+  OdometryUpdate newest_;
+};
+
 /// Per-scan figures for stats.json (timings are informational and never affect results).
 struct ScanRecord {
   estimator::StageTimings timings;
@@ -68,19 +116,25 @@ class EstimationChain {
   EstimationChain(const Config& config, const LidarGeometry& geometry);
 
   void process_imu(const ImuSample& s) { lio_.process_imu(s); }
-  /// Runs LIO and mapping on one scan. Returns nothing while the filter initializes.
+  /// LIO on one scan; fills `job` for the mapping stage. Nothing while the filter initializes.
+  [[nodiscard]] std::optional<OdometryUpdate> process_odometry(const Scan& scan,
+                                                               ScanRecord& record, MappingJob& job);
+  /// The mapping stage. Shares no state with process_odometry, so the two may run on two
+  /// threads (one thread each).
+  [[nodiscard]] mapping::MappingOutput process_mapping(const MappingJob& job);
+  /// Odometry, mapping and fusion of one scan on the calling thread (deterministic replay).
   [[nodiscard]] std::optional<EstimateUpdate> process_scan(const Scan& scan, ScanRecord& record);
+  /// Feature capacity of a MappingJob.
+  [[nodiscard]] std::size_t job_capacity() const noexcept { return lio_.params().max_scan_points; }
 
   [[nodiscard]] const estimator::LidarInertialOdometry& lio() const noexcept { return lio_; }
   [[nodiscard]] const mapping::MapRefiner& mapper() const noexcept { return *mapper_; }
 
  private:
-  void features_to_body(const estimator::OdometryResult& r);
-
   estimator::LidarInertialOdometry lio_;
   std::unique_ptr<mapping::MapRefiner> mapper_;
-  std::vector<Eigen::Vector3f> edges_body_;
-  std::vector<Eigen::Vector3f> planes_body_;
+  MappingJob job_;  ///< process_scan's own job
+  EstimateFuser fuser_;
 };
 
 /// Converts the predictor's output to the published message type.

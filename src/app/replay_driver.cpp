@@ -44,13 +44,14 @@ class DeterministicReplay {
       const bool have_lidar = lidar_.peek();
       if (imu_queue_.empty() && !have_lidar) break;
       if (!imu_queue_.empty() &&
-          (!have_lidar || imu_queue_.front().time <= lidar_.record().receive_time)) {
+          (!have_lidar || imu_queue_.front().time <= lidar_.record().receive_time +
+                                                         lidar_fe_.clock().receive_correction_ns)) {
         deliver_imu();
       } else {
         deliver_lidar();
       }
     }
-    if (auto s = lidar_fe_.flush()) pending_.push_back(*s);
+    while (auto s = lidar_fe_.flush()) pending_.push_back(*s);  // the reorder window holds two
     while (!pending_.empty()) process_front_scan();
     progress_.finish();
     fill_stats();

@@ -52,7 +52,10 @@ void add_frontend_counters(RunStats& s, const LidarFrontEnd& lidar, const ImuFro
   s.set_counter("assembler.reordered_packets", a.reordered_packets);
   s.set_counter("assembler.time_steps", a.time_steps);
   s.set_counter("assembler.forced_cuts", a.forced_cuts);
+  s.set_counter("assembler.late_points", a.late_points);
   s.set_counter("lidar_clock.unlocked_packets", lidar.clock().unlocked_packets);
+  s.set_counter("lidar_clock.receive_steps", lidar.clock().receive_steps);
+  s.set_counter("imu_clock.receive_steps", imu.clock().receive_steps);
   const auto& i = imu.stats();
   s.set_counter("imu.samples", i.samples);
   s.set_counter("imu.decode_errors", i.decode_errors);
@@ -74,6 +77,7 @@ void add_chain_counters(RunStats& s, const EstimationChain& chain) {
   s.set_counter("estimator.insufficient_scans", c.insufficient_scans);
   s.set_counter("estimator.resets", c.resets);
   s.set_counter("estimator.rejected_scans", c.rejected_scans);
+  s.set_counter("estimator.inconsistent_scans", c.inconsistent_scans);
   s.set_counter("mapping.keyframes", chain.mapper().keyframes());
   s.set_counter("mapping.loop_closures", chain.mapper().loop_closures());
 }

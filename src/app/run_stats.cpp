@@ -2,32 +2,10 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <functional>
 #include <sstream>
 
 namespace lins::app {
 namespace {
-
-struct Quantiles {
-  double median_ms = 0;
-  double p99_ms = 0;
-  double max_ms = 0;
-};
-
-Quantiles quantiles(std::vector<std::int64_t> v) {
-  Quantiles q;
-  if (v.empty()) return q;
-  std::sort(v.begin(), v.end());
-  const auto at = [&](double f) {
-    return static_cast<double>(
-               v[static_cast<std::size_t>(f * static_cast<double>(v.size() - 1) + 0.5)]) *
-           1e-6;
-  };
-  q.median_ms = at(0.5);
-  q.p99_ms = at(0.99);
-  q.max_ms = static_cast<double>(v.back()) * 1e-6;
-  return q;
-}
 
 std::string number(double v) {
   char buf[64];
@@ -35,59 +13,71 @@ std::string number(double v) {
   return buf;
 }
 
+double ms(const pipeline::LatencyHistogram& h, double q) { return h.quantile_ns(q) * 1e-6; }
+
 }  // namespace
 
+void RunStats::add_scan(const ScanRecord& r) noexcept {
+  const auto& t = r.timings;
+  timing_[kExtraction].add(t.extraction_ns);
+  timing_[kPropagation].add(t.propagation_ns);
+  timing_[kUpdate].add(t.update_ns);
+  timing_[kDeskew].add(t.deskew_ns);
+  timing_[kComposition].add(t.composition_ns);
+  timing_[kLio].add(t.lio_ns());
+  timing_[kEstimatorTotal].add(t.total_ns);
+  if (r.mapping_ns > 0) {
+    timing_[kMapping].add(r.mapping_ns);
+    timing_[kScanTotal].add(t.total_ns + r.mapping_ns);
+  }
+  ++scans_;
+  sharp_ += r.features.sharp;
+  less_sharp_ += r.features.less_sharp;
+  flat_ += r.features.flat;
+  less_flat_ += r.features.less_flat;
+  edge_matches_ += r.features.edge_matches;
+  plane_matches_ += r.features.plane_matches;
+  iterations_ += r.iterations;
+  max_iterations_ = std::max<std::uint64_t>(max_iterations_, r.iterations);
+  degenerate_ += r.degenerate ? 1 : 0;
+  resets_ += r.reset ? 1 : 0;
+  converged_ += r.converged ? 1 : 0;
+}
+
+void RunStats::merge(const RunStats& o) noexcept {
+  for (std::size_t i = 0; i < kStages; ++i) timing_[i].merge(o.timing_[i]);
+  scans_ += o.scans_;
+  sharp_ += o.sharp_;
+  less_sharp_ += o.less_sharp_;
+  flat_ += o.flat_;
+  less_flat_ += o.less_flat_;
+  edge_matches_ += o.edge_matches_;
+  plane_matches_ += o.plane_matches_;
+  iterations_ += o.iterations_;
+  max_iterations_ = std::max(max_iterations_, o.max_iterations_);
+  degenerate_ += o.degenerate_;
+  resets_ += o.resets_;
+  converged_ += o.converged_;
+}
+
 std::string RunStats::to_json() const {
-  using Getter = std::function<std::int64_t(const ScanRecord&)>;
-  const std::vector<std::pair<const char*, Getter>> stages = {
-      {"extraction", [](const ScanRecord& r) { return r.timings.extraction_ns; }},
-      {"propagation", [](const ScanRecord& r) { return r.timings.propagation_ns; }},
-      {"update", [](const ScanRecord& r) { return r.timings.update_ns; }},
-      {"deskew", [](const ScanRecord& r) { return r.timings.deskew_ns; }},
-      {"composition", [](const ScanRecord& r) { return r.timings.composition_ns; }},
-      {"lio", [](const ScanRecord& r) { return r.timings.lio_ns(); }},
-      {"estimator_total", [](const ScanRecord& r) { return r.timings.total_ns; }},
-      {"mapping", [](const ScanRecord& r) { return r.mapping_ns; }},
-  };
   std::ostringstream os;
-  os << "{\n  \"scans\": " << scans_.size() << ",\n  \"stage_timing_ms\": {\n";
-  const auto emit_q = [&os](const char* name, const Quantiles& q, bool last) {
-    os << "    \"" << name << "\": {\"median\": " << number(q.median_ms)
-       << ", \"p99\": " << number(q.p99_ms) << ", \"max\": " << number(q.max_ms) << "}"
-       << (last ? "\n" : ",\n");
-  };
-  for (const auto& [name, get] : stages) {
-    std::vector<std::int64_t> v;
-    v.reserve(scans_.size());
-    for (const auto& r : scans_) v.push_back(get(r));
-    emit_q(name, quantiles(std::move(v)), false);
+  os << "{\n  \"scans\": " << scans_ << ",\n  \"stage_timing_ms\": {\n";
+  for (std::size_t i = 0; i < kStages; ++i) {
+    const auto& h = timing_[i];
+    os << "    \"" << kStageNames[i] << "\": {\"median\": " << number(ms(h, 0.5))
+       << ", \"p99\": " << number(ms(h, 0.99)) << ", \"max\": " << number(ms(h, 1.0))
+       << ", \"count\": " << h.count() << "}" << (i + 1 < kStages ? ",\n" : "\n");
   }
-  emit_q("output_per_imu_sample", quantiles(output_ns_), true);
-  std::uint64_t sharp = 0, less_sharp = 0, flat = 0, less_flat = 0, edge_m = 0, plane_m = 0;
-  std::uint64_t iters = 0, max_iters = 0, degenerate = 0, resets = 0, converged = 0;
-  for (const auto& r : scans_) {
-    sharp += r.features.sharp;
-    less_sharp += r.features.less_sharp;
-    flat += r.features.flat;
-    less_flat += r.features.less_flat;
-    edge_m += r.features.edge_matches;
-    plane_m += r.features.plane_matches;
-    iters += r.iterations;
-    max_iters = std::max<std::uint64_t>(max_iters, r.iterations);
-    degenerate += r.degenerate ? 1 : 0;
-    resets += r.reset ? 1 : 0;
-    converged += r.converged ? 1 : 0;
-  }
-  const double n = scans_.empty() ? 1.0 : static_cast<double>(scans_.size());
-  os << "  },\n  \"features_mean_per_scan\": {\"sharp\": " << number(static_cast<double>(sharp) / n)
-     << ", \"less_sharp\": " << number(static_cast<double>(less_sharp) / n)
-     << ", \"flat\": " << number(static_cast<double>(flat) / n)
-     << ", \"less_flat\": " << number(static_cast<double>(less_flat) / n)
-     << ", \"edge_matches\": " << number(static_cast<double>(edge_m) / n)
-     << ", \"plane_matches\": " << number(static_cast<double>(plane_m) / n) << "},\n"
-     << "  \"iterations\": {\"mean\": " << number(static_cast<double>(iters) / n)
-     << ", \"max\": " << max_iters << ", \"converged_scans\": " << converged << "},\n"
-     << "  \"degeneracy_events\": " << degenerate << ",\n  \"resets\": " << resets << ",\n"
+  const double n = scans_ == 0 ? 1.0 : static_cast<double>(scans_);
+  const auto mean = [n](std::uint64_t v) { return number(static_cast<double>(v) / n); };
+  os << "  },\n  \"features_mean_per_scan\": {\"sharp\": " << mean(sharp_)
+     << ", \"less_sharp\": " << mean(less_sharp_) << ", \"flat\": " << mean(flat_)
+     << ", \"less_flat\": " << mean(less_flat_) << ", \"edge_matches\": " << mean(edge_matches_)
+     << ", \"plane_matches\": " << mean(plane_matches_) << "},\n"
+     << "  \"iterations\": {\"mean\": " << mean(iterations_) << ", \"max\": " << max_iterations_
+     << ", \"converged_scans\": " << converged_ << "},\n"
+     << "  \"degeneracy_events\": " << degenerate_ << ",\n  \"resets\": " << resets_ << ",\n"
      << "  \"counters\": {";
   bool first = true;
   for (const auto& [k, v] : counters_) {
@@ -105,23 +95,22 @@ std::string RunStats::to_json() const {
 }
 
 std::string RunStats::summary() const {
-  std::vector<std::int64_t> lio;
-  std::vector<std::int64_t> map;
-  for (const auto& r : scans_) {
-    lio.push_back(r.timings.total_ns);
-    map.push_back(r.mapping_ns);
-  }
-  const Quantiles ql = quantiles(lio);
-  const Quantiles qm = quantiles(map);
-  const Quantiles qo = quantiles(output_ns_);
+  const auto& est = timing_[kEstimatorTotal];
+  const auto& map = timing_[kMapping];
+  const auto& out = timing_[kOutput];
   char buf[512];
-  std::snprintf(
-      buf, sizeof buf,
-      "scans %zu | estimator median %.2f ms p99 %.2f ms | mapping median %.2f ms p99 %.2f ms"
-      " | output median %.1f us p99 %.1f us",
-      scans_.size(), ql.median_ms, ql.p99_ms, qm.median_ms, qm.p99_ms, qo.median_ms * 1e3,
-      qo.p99_ms * 1e3);
+  std::snprintf(buf, sizeof buf,
+                "scans %llu | estimator median %.2f ms p99 %.2f ms | mapping median %.2f ms p99 "
+                "%.2f ms | output median %.1f us p99 %.1f us",
+                static_cast<unsigned long long>(scans_), ms(est, 0.5), ms(est, 0.99),
+                ms(map, 0.5), ms(map, 0.99), ms(out, 0.5) * 1e3, ms(out, 0.99) * 1e3);
   std::string s = buf;
+  const auto& lat = timing_[kImuToDatagram];
+  if (lat.count() > 0) {
+    std::snprintf(buf, sizeof buf, " | IMU frame -> datagram p50 %.1f us p99 %.1f us",
+                  ms(lat, 0.5) * 1e3, ms(lat, 0.99) * 1e3);
+    s += buf;
+  }
   for (const auto& [k, v] : counters_) {
     if (v != 0) s += "\n  " + k + ": " + std::to_string(v);
   }

@@ -48,6 +48,13 @@ class Pacer {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
+/// An IMU sample on its way to the output thread, stamped when its frame was complete at the
+/// source (steady clock) for the frame -> datagram latency figure.
+struct TimedImu {
+  ImuSample sample;
+  std::int64_t ready_ns = 0;
+};
+
 class Pipeline {
  public:
   Pipeline(const Config& c, const PipelineOptions& o, io::Source& lidar, io::Source& imu,
@@ -66,7 +73,16 @@ class Pipeline {
         released_(64, OverflowPolicy::kDropNewest),
         est_imu_(o.imu_ring, o.live ? OverflowPolicy::kDropOldest : OverflowPolicy::kBlock, 1s),
         out_imu_(o.imu_ring, o.live ? OverflowPolicy::kDropOldest : OverflowPolicy::kBlock, 1s),
-        updates_(o.update_ring, OverflowPolicy::kDropOldest) {}
+        odometry_(o.update_ring, OverflowPolicy::kDropOldest),
+        corrections_(o.update_ring, OverflowPolicy::kDropOldest),
+        to_mapping_(o.mapping_jobs, OverflowPolicy::kDropNewest),
+        free_jobs_(o.mapping_jobs, OverflowPolicy::kDropNewest) {
+    jobs_.reserve(o.mapping_jobs);
+    for (std::size_t i = 0; i < o.mapping_jobs; ++i) {
+      jobs_.emplace_back(chain_.job_capacity());
+      (void)free_jobs_.push(static_cast<std::uint16_t>(i));
+    }
+  }
 
   void run(RunStats& stats, const std::function<void(const EstimationChain&)>& at_end) {
     pipeline::RealtimeResult rt;
@@ -74,10 +90,12 @@ class Pipeline {
     std::thread lidar_thread([this] { lidar_rx(); });
     std::thread imu_thread([this] { imu_rx(); });
     std::thread est_thread([this] { estimator(); });
+    std::thread map_thread([this] { mapping(); });
     std::thread out_thread([this] { output(); });
     lidar_thread.join();
     imu_thread.join();
     est_thread.join();
+    map_thread.join();
     out_thread.join();
     for (const auto& w : rt.warnings) spdlog::warn("{}", w);
     for (const auto& w : thread_warnings_) spdlog::warn("{}", w);
@@ -112,7 +130,7 @@ class Pipeline {
       pacer_.wait_until_due(r.receive_time);
       if (auto scan = lidar_fe_.process(r)) hand_over(*scan);
     }
-    if (auto scan = lidar_fe_.flush()) hand_over(*scan);
+    while (auto scan = lidar_fe_.flush()) hand_over(*scan);  // the reorder window holds two
     lidar_done_.store(true, std::memory_order_release);
   }
 
@@ -130,9 +148,9 @@ class Pipeline {
       if (st != io::ReadStatus::kOk) continue;
       if (opt_.on_imu_record) opt_.on_imu_record(r, imu_fe_);
       imu_fe_.process(r, [this](const ImuSample& s) {
-        pacer_.wait_until_due(s.time);
+        pacer_.wait_until_due(s.time);  // replay: the frame is complete at its due time
         (void)est_imu_.push(s);
-        (void)out_imu_.push(s);
+        (void)out_imu_.push(TimedImu{s, steady_ns()});
       });
     }
     imu_done_.store(true, std::memory_order_release);
@@ -142,18 +160,21 @@ class Pipeline {
     apply_rt("lins-estimator", opt_.realtime.estimator);
     std::optional<Scan> held;
     TimeNs last_imu = 0;
+    const auto take_imu = [&](const ImuSample& s) {
+      chain_.process_imu(s);
+      last_imu = s.time;
+      imu_watermark_.store(s.time, std::memory_order_release);
+    };
     for (;;) {
-      ImuSample s;
-      bool got = false;
-      while (est_imu_.try_pop(s)) {
-        chain_.process_imu(s);
-        last_imu = s.time;
-        got = true;
-      }
       if (!held) {
         Scan scan;
         if (scans_.try_pop(scan)) held = scan;
       }
+      // IMU up to the first sample after the held scan's end, no further: LIO needs no more for
+      // this scan, and the ring's back-pressure keeps a replayed IMU log level with the lidar
+      // (a free-running reader would overflow the filter's IMU buffer at --speed max).
+      ImuSample s;
+      while (held && last_imu <= held->end_time && est_imu_.try_pop(s)) take_imu(s);
       const bool imu_over =
           imu_done_.load(std::memory_order_acquire) && est_imu_.size_approx() == 0;
       if (held && (held->end_time < last_imu || imu_over || stopping())) {
@@ -161,28 +182,73 @@ class Pipeline {
         held.reset();
         continue;
       }
-      if (!held && lidar_done_.load(std::memory_order_acquire) && scans_.size_approx() == 0 &&
-          (imu_over || stopping())) {
+      if (!held && (lidar_done_.load(std::memory_order_acquire) || stopping()) &&
+          scans_.size_approx() == 0) {
         break;
       }
-      if (stopping() && !held && scans_.size_approx() == 0) break;
-      if (!got && est_imu_.pop_wait(s, 5ms)) {
-        chain_.process_imu(s);
-        last_imu = s.time;
+      if (!held) {
+        Scan scan;
+        if (scans_.pop_wait(scan, 5ms)) held = scan;
+      } else if (est_imu_.pop_wait(s, 5ms)) {
+        take_imu(s);
       }
     }
     est_done_.store(true, std::memory_order_release);
   }
 
+  /// A free mapping job: live takes one only if the mapper keeps up (else the scan is not
+  /// mapped, counted); replay waits for one so no scan goes unmapped.
+  std::optional<std::uint16_t> free_job() {
+    std::uint16_t j = 0;
+    if (free_jobs_.try_pop(j)) return j;
+    if (!opt_.live) {
+      while (!stopping()) {
+        if (free_jobs_.pop_wait(j, 100ms)) return j;
+      }
+    }
+    ++mapping_skipped_;
+    return std::nullopt;
+  }
+
   void process_scan(const Scan& scan) {
     ScanRecord rec;
-    const auto u = chain_.process_scan(scan, rec);
+    const std::optional<std::uint16_t> job = free_job();
+    MappingJob& target = job ? jobs_[*job] : spare_job_;
+    const auto o = chain_.process_odometry(scan, rec, target);
     (void)released_.push(scan.pool_index);
-    records_.push_back(rec);
-    if (!u) return;
-    (void)updates_.push(*u);
-    if (sinks_.odometry != nullptr) sinks_.odometry->write(u->time, u->odometry_pose);
-    if (sinks_.mapped != nullptr) sinks_.mapped->write(u->time, u->mapped_pose);
+    est_stats_.add_scan(rec);
+    if (o) {
+      (void)odometry_.push(*o);
+      if (sinks_.odometry != nullptr) sinks_.odometry->write(o->time, o->pose);
+    }
+    if (job && (!o || to_mapping_.push(*job) != PushResult::kPushed)) (void)free_jobs_.push(*job);
+    if (opt_.on_scan_processed) opt_.on_scan_processed(est_stats_.scans());
+  }
+
+  void mapping() {
+    apply_rt("lins-mapping", opt_.realtime.mapping);
+    for (;;) {
+      std::uint16_t j = 0;
+      if (to_mapping_.pop_wait(j, 20ms)) {
+        const mapping::MappingOutput m = chain_.process_mapping(jobs_[j]);
+        (void)free_jobs_.push(j);
+        map_stats_.add_mapping_ns(m.process_ns);
+        (void)corrections_.push(m);
+        if (sinks_.mapped != nullptr) sinks_.mapped->write(m.time, m.pose);
+      } else if (est_done_.load(std::memory_order_acquire) && to_mapping_.size_approx() == 0) {
+        break;
+      }
+    }
+    map_done_.store(true, std::memory_order_release);
+  }
+
+  /// Replay faster than real time: a pose is published only once the estimator has taken the
+  /// IMU up to its time (as the deterministic replay orders them), so the output never runs
+  /// ahead of the estimates. Live and real-time replay never wait (latency).
+  [[nodiscard]] bool output_must_wait(const ImuSample& s) const {
+    const bool faster_than_real_time = !opt_.live && (opt_.speed == 0.0 || opt_.speed > 1.0);
+    return faster_than_real_time && !est_done_.load(std::memory_order_acquire) &&
+           s.time > imu_watermark_.load(std::memory_order_acquire);
   }
 
   void output() {
@@ -190,15 +256,27 @@ class Pipeline {
     const auto period =
         sinks_.notifier != nullptr ? sinks_.notifier->watchdog_period() : std::nullopt;
     auto next_ping = std::chrono::steady_clock::now();
+    TimedImu t;
+    bool have_sample = false;
     for (;;) {
-      EstimateUpdate u;
-      while (updates_.try_pop(u)) output_.process_estimate(u);
-      ImuSample s;
-      if (out_imu_.pop_wait(s, 20ms)) {
+      OdometryUpdate o;
+      while (odometry_.try_pop(o)) output_.process_estimate(fuser_.on_odometry(o));
+      mapping::MappingOutput m;
+      while (corrections_.try_pop(m)) {
+        if (const auto u = fuser_.on_mapping(m)) output_.process_estimate(*u);
+      }
+      if (!have_sample) have_sample = out_imu_.pop_wait(t, 20ms);
+      if (have_sample && output_must_wait(t.sample)) {
+        std::this_thread::sleep_for(50us);
+      } else if (have_sample) {
+        have_sample = false;
         const std::int64_t t0 = steady_ns();
-        (void)output_.process_imu(s, t0);
-        output_ns_.push_back(steady_ns() - t0);
-      } else if (est_done_.load(std::memory_order_acquire) && out_imu_.size_approx() == 0) {
+        (void)output_.process_imu(t.sample, t0);
+        const std::int64_t t1 = steady_ns();
+        out_stats_.add_output_ns(t1 - t0);
+        out_stats_.add_imu_to_datagram_ns(t1 - t.ready_ns);
+      } else if (map_done_.load(std::memory_order_acquire) && out_imu_.size_approx() == 0 &&
+                 odometry_.size_approx() == 0 && corrections_.size_approx() == 0) {
         break;
       }
       if (sinks_.publisher != nullptr) sinks_.publisher->tick(steady_ns());
@@ -210,8 +288,9 @@ class Pipeline {
   }
 
   void collect(RunStats& s) {
-    for (const auto& r : records_) s.add_scan(r);
-    for (const auto ns : output_ns_) s.add_output_ns(ns);
+    s.merge(est_stats_);
+    s.merge(map_stats_);
+    s.merge(out_stats_);
     add_frontend_counters(s, lidar_fe_, imu_fe_);
     add_chain_counters(s, chain_);
     const auto ring = [&s](const char* name, const pipeline::RingStats& r) {
@@ -221,7 +300,9 @@ class Pipeline {
     ring("scans", scans_.stats());
     ring("estimator_imu", est_imu_.stats());
     ring("output_imu", out_imu_.stats());
-    ring("updates", updates_.stats());
+    ring("odometry", odometry_.stats());
+    ring("corrections", corrections_.stats());
+    s.set_counter("mapping.skipped_busy", mapping_skipped_);
     s.set_counter("output.published", output_.published());
     s.set_counter("output.estimates_too_old", output_.estimates_too_old());
   }
@@ -235,17 +316,27 @@ class Pipeline {
   ImuFrontEnd imu_fe_;
   EstimationChain chain_;
   OutputStage output_;
+  EstimateFuser fuser_;  // output thread only
   Pacer pacer_;
-  SpscRing<Scan> scans_;
-  SpscRing<std::uint16_t> released_;
-  SpscRing<ImuSample> est_imu_;
-  SpscRing<ImuSample> out_imu_;
-  SpscRing<EstimateUpdate> updates_;
+  SpscRing<Scan> scans_;                               // lidar_rx -> estimator
+  SpscRing<std::uint16_t> released_;                   // estimator -> lidar_rx (scan buffers)
+  SpscRing<ImuSample> est_imu_;                        // imu_rx -> estimator
+  SpscRing<TimedImu> out_imu_;                         // imu_rx -> output
+  SpscRing<OdometryUpdate> odometry_;                  // estimator -> output
+  SpscRing<mapping::MappingOutput> corrections_;       // mapping -> output
+  SpscRing<std::uint16_t> to_mapping_;                 // estimator -> mapping (job index)
+  SpscRing<std::uint16_t> free_jobs_;                  // mapping -> estimator (job index)
+  std::vector<MappingJob> jobs_;                       // allocated at start-up
+  MappingJob spare_job_{chain_.job_capacity()};        // a scan that is not mapped (live, busy)
   std::atomic<bool> lidar_done_{false};
   std::atomic<bool> imu_done_{false};
   std::atomic<bool> est_done_{false};
-  std::vector<ScanRecord> records_;      // estimator thread only
-  std::vector<std::int64_t> output_ns_;  // output thread only
+  std::atomic<bool> map_done_{false};
+  std::atomic<TimeNs> imu_watermark_{0};  // newest IMU sample the estimator has taken
+  std::uint64_t mapping_skipped_ = 0;  // estimator thread only
+  RunStats est_stats_;                 // estimator thread only
+  RunStats map_stats_;                 // mapping thread only
+  RunStats out_stats_;                 // output thread only
   std::mutex warn_mutex_;
   std::vector<std::string> thread_warnings_;
 };

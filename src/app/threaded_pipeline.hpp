@@ -1,11 +1,13 @@
 // The threaded wiring of linsd run (and of linsd replay without --deterministic): threads only
 // move data between the stage objects through SPSC rings (ARCHITECTURE.md "Threads are wiring").
 //
-//   lidar_rx ──scan index──▶ estimator ──EstimateUpdate──▶ output ──▶ PosePublisher
-//      ▲  └──────pool index returned◀────┘      ▲
-//   imu_rx ──ImuSample──▶ estimator             │
-//      └─────ImuSample───────────────────────────┘
-// The estimator thread runs LIO and the mapping refinement one after the other (one thread).
+//   lidar_rx ──scan index──▶ estimator ──OdometryUpdate (PO)──────────▶ output ──▶ PosePublisher
+//      ▲  └──────pool index returned◀────┘ │                               ▲ ▲
+//   imu_rx ──ImuSample──▶ estimator        └─job index─▶ mapping ─MRO──────┘ │
+//      └─────ImuSample (stamped when complete)───────────────────────────────┘
+// Mapping has its own thread: the odometry never waits for a refinement, and the output fuses
+// the newest PO with the newest map correction (EstimateFuser). Live, a scan that finds every
+// mapping job busy is not mapped (counted: mapping.skipped_busy); replay waits for a job.
 #pragma once
 
 #include <atomic>
@@ -39,9 +41,13 @@ struct PipelineOptions {
   std::size_t imu_ring = 4096;
   std::size_t scan_ring = 4;
   std::size_t update_ring = 16;
+  std::size_t mapping_jobs = 4;  ///< scans in flight between the estimator and mapping threads
   /// IMU bytes back to the device (Xsens configurator); called on the imu_rx thread.
   std::function<void(io::SourceRecord&, ImuFrontEnd&)> on_imu_record;
   io::Source* lidar_aux = nullptr;  ///< live: second socket (position / DIFOP port)
+  /// Called on the estimator thread after each scan with the number of scans so far
+  /// (instrumentation, e.g. the steady-state allocation test).
+  std::function<void(std::uint64_t)> on_scan_processed;
 };
 
 /// Runs the pipeline until both sources end (replay) or `stop` becomes true (live).

@@ -17,6 +17,7 @@ void ClockOffsetEstimator::reset() noexcept {
   have_current_ = false;
   have_fit_ = false;
   in_late_run_ = false;
+  refining_ = false;
 }
 
 void ClockOffsetEstimator::start(TimeNs device, TimeNs offset) noexcept {
@@ -26,7 +27,13 @@ void ClockOffsetEstimator::start(TimeNs device, TimeNs offset) noexcept {
 }
 
 ClockOffsetEstimator::Result ClockOffsetEstimator::add(TimeNs device, TimeNs receive) {
-  const TimeNs observed = receive - device;
+  // Device time "ran on" between two observations when it moved by less than a step.
+  const TimeNs device_delta = device - last_device_;
+  const bool device_continuous =
+      have_last_device_ && device_delta <= config_.jump_ns && device_delta >= -config_.jump_ns;
+  have_last_device_ = true;
+  last_device_ = device;
+  const TimeNs observed = receive + correction_ - device;
   if (!have_current_) {
     start(device, observed);
     return Result::kFirst;
@@ -38,18 +45,31 @@ ClockOffsetEstimator::Result ClockOffsetEstimator::add(TimeNs device, TimeNs rec
     if (!in_late_run_) {
       in_late_run_ = true;
       late_run_start_ = device;
+      late_run_min_ = residual;
+      late_run_continuous_ = true;
     }
+    late_run_min_ = std::min(late_run_min_, residual);
+    late_run_continuous_ = late_run_continuous_ && device_continuous;
     if (device - late_run_start_ < config_.jump_confirm_ns) {
       return Result::kOutlier;  // a stall delivering a backlog, or a latency spike
     }
   }
   if (early || late) {
+    const bool continuous = device_continuous && (!late || late_run_continuous_);
+    in_late_run_ = false;
+    if (reanchor(device, late ? late_run_min_ : residual, continuous)) {
+      return Result::kReceiveStep;
+    }
     reset();
     ++resets_;
     start(device, observed);
     return Result::kReset;
   }
   in_late_run_ = false;
+  if (refining_) {
+    refine(device, residual);
+    return Result::kTracking;
+  }
   if (device - segment_start_ >= config_.segment_ns) {
     close_segment();
     start(device, observed);
@@ -57,6 +77,28 @@ ClockOffsetEstimator::Result ClockOffsetEstimator::add(TimeNs device, TimeNs rec
     current_ = Minimum{device, observed};
   }
   return Result::kTracking;
+}
+
+bool ClockOffsetEstimator::reanchor(TimeNs device, TimeNs step, bool device_continuous) noexcept {
+  if (!device_continuous) {
+    return false;  // the device clock jumped (or the stream paused across the step): start over
+  }
+  correction_ -= step;
+  ++receive_steps_;
+  // `step` holds this observation's latency excess (early) or the late run's lowest; the next
+  // segment's lowest residual takes it out. Until then the mapping is the prediction.
+  refining_ = true;
+  refine_end_ = device + config_.segment_ns;
+  refine_min_ = 0;
+  return true;
+}
+
+void ClockOffsetEstimator::refine(TimeNs device, TimeNs residual) noexcept {
+  refine_min_ = std::min(refine_min_, residual);
+  if (device - refine_end_ >= 0) {
+    correction_ -= refine_min_;
+    refining_ = false;
+  }
 }
 
 void ClockOffsetEstimator::close_segment() noexcept {

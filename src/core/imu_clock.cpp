@@ -67,9 +67,13 @@ std::optional<ImuTime> ImuClock::from_sample_time(TimeNs device, bool reset,
     if (reset) {
       offset_.reset();
     }
-    if (offset_.add(device, *receive_time) == ClockOffsetEstimator::Result::kReset) {
+    const auto result = offset_.add(device, *receive_time);
+    if (result == ClockOffsetEstimator::Result::kReset) {
       out.reset = true;
+    } else if (result == ClockOffsetEstimator::Result::kReceiveStep) {
+      ++stats_.receive_steps;  // the host clock stepped, SampleTimeFine ran on: absorbed
     }
+    stats_.receive_correction_ns = offset_.receive_correction();
     stats_.offset_ns = offset_.offset_at(device);
     stats_.drift = offset_.drift();
     out.time = device + stats_.offset_ns;
@@ -111,7 +115,8 @@ std::optional<ImuTime> ImuClock::resolve(const ImuTimeFields& fields,
   } else if (device) {
     out = from_sample_time(*device, reset, receive_time);
   } else if (receive_time) {
-    out = ImuTime{*receive_time, ImuTimeSource::kReceive, false};
+    // On the run clock: with the receive clock's steps seen so far taken out.
+    out = ImuTime{*receive_time + offset_.receive_correction(), ImuTimeSource::kReceive, false};
     ++stats_.receive_samples;
   }
   if (!out) {

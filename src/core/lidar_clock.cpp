@@ -61,23 +61,34 @@ TimeNs LidarClock::sensor_time(const LidarStamp& stamp, TimeNs reference, bool& 
 LidarTime LidarClock::resolve(const LidarStamp& stamp, TimeNs receive_time) {
   ++stats_.packets;
   LidarTime out;
+  // The receive clock with its steps taken out (the run clock); equal to receive_time until the
+  // host clock steps.
+  const TimeNs receive = receive_time + offset_.receive_correction();
   // Unlocked, the hour is resolved against the expected sensor time (receive - offset), so a
   // sensor that free-runs ~30 min away from the host never flips between hours.
-  const TimeNs reference = receive_time - (locked_ ? 0 : stats_.offset_ns);
+  const TimeNs reference = receive - (locked_ ? 0 : stats_.offset_ns);
   TimeNs sensor = sensor_time(stamp, reference, out.valid);
   if (!out.valid) {
-    out.time = receive_time;
+    out.time = receive;
     out.locked = locked_;
     return out;
   }
-  if (offset_.add(sensor, receive_time) == ClockOffsetEstimator::Result::kReset) {
-    ++stats_.clock_steps;  // GPS lock gained/lost, host clock stepped: start over from receive
-    if (stamp.kind == LidarStamp::Kind::kMicrosPastHour) {
-      sensor = resolve_hour(stamp.us_past_hour, receive_time);
-      offset_.reset();
-      offset_.add(sensor, receive_time);
-    }
+  switch (offset_.add(sensor, receive_time)) {
+    case ClockOffsetEstimator::Result::kReset:
+      ++stats_.clock_steps;  // GPS lock gained/lost: start over from the receive clock
+      if (stamp.kind == LidarStamp::Kind::kMicrosPastHour) {
+        sensor = resolve_hour(stamp.us_past_hour, receive);
+        offset_.reset();
+        offset_.add(sensor, receive_time);
+      }
+      break;
+    case ClockOffsetEstimator::Result::kReceiveStep:
+      ++stats_.receive_steps;  // the host clock stepped under a sensor that ran on: absorbed
+      break;
+    default:
+      break;
   }
+  stats_.receive_correction_ns = offset_.receive_correction();
   stats_.offset_ns = offset_.offset_at(sensor);
   const bool now_locked = std::llabs(stats_.offset_ns) <= max_offset_ns_;
   if (now_locked != locked_ && stats_.packets > 1) {

@@ -33,34 +33,56 @@ std::optional<ScanHandle> ScanAssembler::process(const PacketPoints& packet, Tim
   ++counters_.packets;
   if (have_last_ && packet_time < last_packet_time_ - max_scan_duration_) {
     ++counters_.time_steps;  // far older than any reordering: the clock stepped back
+    complete(held_);
     complete(current_);
     have_last_ = false;
   }
   if (have_last_ && packet_time == last_packet_time_) {
     ++counters_.duplicate_packets;  // same stamp as the previous packet: a repeated datagram
-    return poll();
+    return finish_packet();
   }
   if (have_last_ && packet_time < last_packet_time_) {
-    if (current_.open && packet_time + static_cast<TimeNs>(packet.duration_ns) < current_.anchor) {
+    const TimeNs packet_end = packet_time + static_cast<TimeNs>(packet.duration_ns);
+    const bool before_current = current_.open && packet_end < current_.anchor;
+    if (before_current && !(held_.open && packet_end >= held_.anchor)) {
       ++counters_.late_packets;  // belongs to a scan already handed out
       if (counters_.missing_packets > 0) {
         --counters_.missing_packets;  // its gap was counted when the next packet came
       }
-      return poll();
+      return finish_packet();
     }
     ++counters_.reordered_packets;
-    if (current_.missing > 0) {
-      --current_.missing;
-      --counters_.missing_packets;
+    if (before_current) {
+      uncount_missing(held_, current_);
+    } else {
+      uncount_missing(current_, held_);
     }
   } else {
     account_gap(packet, packet_time);
   }
   if (current_.open && packet_time - current_.anchor > max_scan_duration_) {
     ++counters_.forced_cuts;  // no cut crossing (stopped motor, FOV limit, time jump)
+    complete(held_);
     complete(current_);
   }
   add_points(packet, packet_time);
+  return finish_packet();
+}
+
+void ScanAssembler::uncount_missing(Building& first, Building& second) {
+  Building& b = (first.open && first.missing > 0) ? first : second;
+  if (b.open && b.missing > 0) {
+    --b.missing;
+    --counters_.missing_packets;
+  } else if (counters_.missing_packets > 0) {
+    --counters_.missing_packets;  // its gap went to a scan already handed out
+  }
+}
+
+std::optional<ScanHandle> ScanAssembler::finish_packet() {
+  if (held_.open && counters_.packets >= held_until_) {
+    complete(held_);
+  }
   return poll();
 }
 
@@ -122,7 +144,8 @@ void ScanAssembler::append(Building& b, const LidarPoint& p, TimeNs abs_time) {
 void ScanAssembler::add_points(const PacketPoints& packet, TimeNs packet_time) {
   const std::size_t n = std::min<std::size_t>(packet.count, PacketPoints::kCapacity);
   bool crossed = false;
-  Building old;
+  bool to_current = false;
+  bool to_held = false;
   for (std::size_t i = 0; i < n; ++i) {
     const LidarPoint& p = packet.points[i];
     const int rel = ((p.azimuth_cdeg % kFullTurn) - cut_cdeg_ + kFullTurn) % kFullTurn;
@@ -130,24 +153,36 @@ void ScanAssembler::add_points(const PacketPoints& packet, TimeNs packet_time) {
     if (!current_.open) {
       open_scan(current_, abs_time, packet_time);
     }
+    // Early in a revolution, a point from the far half belongs to the previous one: dual-return
+    // block pairs split by the cut, or a packet from before the cut arriving after it.
+    const bool previous_revolution =
+        rel >= kHalfTurn && current_.max_azimuth >= 0 && current_.max_azimuth < kHalfTurn;
+    if (previous_revolution && held_.open) {
+      append(held_, p, abs_time);
+      to_held = true;
+      continue;
+    }
+    if (previous_revolution && abs_time < current_.anchor) {
+      ++counters_.late_points;  // its scan is already handed out; kept, it would cut again
+      continue;
+    }
     if (!crossed && current_.max_azimuth >= 0 && current_.max_azimuth - rel > kHalfTurn) {
       crossed = true;  // this point is the first of the next revolution
-      old = current_;
+      complete(held_);  // a second cut within one window (tiny revolutions)
+      held_ = current_;
+      held_until_ = counters_.packets + kReorderWindow;
+      to_held = true;  // the crossing packet counts in both scans
       open_scan(current_, abs_time, packet_time);
     }
-    // After the cut, stragglers from the far half (dual-return block pairs) stay in the old scan.
-    Building& target = (crossed && rel >= kHalfTurn) ? old : current_;
-    append(target, p, abs_time);
-    if (&target == &current_) {
-      current_.max_azimuth = std::max(current_.max_azimuth, rel);
-    }
+    append(current_, p, abs_time);
+    current_.max_azimuth = std::max(current_.max_azimuth, rel);
+    to_current = true;
   }
-  if (current_.open) {
+  if (current_.open && (to_current || !to_held)) {
     ++current_.packets;
   }
-  if (crossed) {
-    ++old.packets;
-    complete(old);
+  if (to_held) {
+    ++held_.packets;
   }
 }
 
@@ -198,7 +233,9 @@ std::optional<ScanHandle> ScanAssembler::poll() {
 }
 
 std::optional<ScanHandle> ScanAssembler::flush() {
+  complete(held_);
   complete(current_);
+  held_ = Building{};
   current_ = Building{};
   return poll();
 }

@@ -93,9 +93,9 @@ void Deskewer::apply(std::span<const FeaturePoint> in, TimeNs scan_start,
     const Node& a = grid_[i];
     const Node& b = grid_[i + 1];
     const Eigen::Vector3f x(f.x, f.y, f.z);
-    const Eigen::Vector3f ya = a.r * x + a.t;
-    const Eigen::Vector3f yb = b.r * x + b.t;
-    const Eigen::Vector3f y = ya + s * (yb - ya);
+    // (1-s)(A x + a) + s(B x + b) with the blend of the two nodes formed first (one product).
+    const Eigen::Matrix3f r = a.r + s * (b.r - a.r);
+    const Eigen::Vector3f y = r * x + (a.t + s * (b.t - a.t));
     FeaturePoint g = f;
     g.x = y.x();
     g.y = y.y();

@@ -27,9 +27,7 @@ FeatureExtractor::FeatureExtractor(const LidarGeometry& geometry, const FeatureP
     : params_(params),
       max_points_(max_scan_points),
       rows_(geometry.rings),
-      cols_(columns_from(geometry, params)),
-      less_flat_candidates_(static_cast<std::size_t>(rows_) * cols_),
-      downsampler_(static_cast<std::size_t>(rows_) * cols_) {
+      cols_(columns_from(geometry, params)) {
   if (rows_ < 2 || rows_ > LidarGeometry::kMaxRings || cols_ < 16 || cols_ > 65535) {
     throw std::invalid_argument("FeatureExtractor: bad ring or column count");
   }
@@ -45,27 +43,40 @@ FeatureExtractor::FeatureExtractor(const LidarGeometry& geometry, const FeatureP
   const float h_res = 2.F * std::numbers::pi_v<float> / static_cast<float>(cols_);
   h_cos_ = std::cos(h_res);
   h_sin_cot_ = std::sin(h_res) * cot_theta;
-  v_cos_.assign(rows_, 1.F);
-  v_sin_cot_.assign(rows_, 0.F);
-  for (std::uint32_t r = 0; r + 1 < rows_; ++r) {
-    const float a = std::fabs(geometry.ring_elevation_rad[r + 1] - geometry.ring_elevation_rad[r]);
+  v_cos_.assign(rows_ + 1, 1.F);
+  v_sin_cot_.assign(rows_ + 1, 0.F);
+  for (std::uint32_t r = 1; r < rows_; ++r) {
+    const float a = std::fabs(geometry.ring_elevation_rad[r] - geometry.ring_elevation_rad[r - 1]);
     v_cos_[r] = std::cos(a);
     v_sin_cot_[r] = std::sin(a) * cot_theta;
   }
+  const std::uint32_t stride = std::max<std::uint32_t>(1, params_.ground_column_stride);
+  ground_kept_.assign(cols_, 0);
+  for (std::uint32_t c = 0; c < cols_; ++c) {
+    ground_kept_[c] = static_cast<std::uint8_t>(c % stride == 0 || c <= 5 || c + 5 >= cols_);
+  }
+  stride_ = cols_ + 2;
+  const std::size_t padded = static_cast<std::size_t>(rows_ + 2) * stride_;
+  range_.assign(padded, 0.F);
+  index_.assign(padded, -1);
+  label_.assign(padded, kNoSegment);
+  for (std::uint32_t r = 0; r < rows_; ++r) {
+    label_[cell_of(r, 0) - 1] = kWrap;
+    label_[cell_of(r, cols_ - 1) + 1] = kWrap;
+  }
   const std::size_t cells = static_cast<std::size_t>(rows_) * cols_;
-  range_.assign(cells, 0.F);
-  index_.assign(cells, -1);
-  label_.assign(cells, kNoSegment);
-  ground_.assign(cells, 0);
   queue_.assign(cells, 0);
-  ring_hit_.assign(rows_, 0);
-  seg_.assign(cells, SegPoint{});
+  seg_range_.assign(cells, 0.F);
+  seg_point_.assign(cells, 0);
+  seg_col_.assign(cells, 0);
+  seg_ground_.assign(cells, 0);
   ring_start_.assign(rows_, 0);
   ring_end_.assign(rows_, 0);
   curvature_.assign(cells, 0.F);
   picked_.assign(cells, 0);
   kind_.assign(cells, 0);
   sort_keys_.assign(2 * cells, 0);
+  less_flat_.assign(cols_, 0);
 }
 
 std::size_t FeatureExtractor::max_edges() const noexcept {
@@ -77,53 +88,72 @@ std::size_t FeatureExtractor::max_planes() const noexcept {
 }
 
 void FeatureExtractor::project(std::span<const LidarPoint> points) {
-  std::fill(range_.begin(), range_.end(), 0.F);
-  std::fill(label_.begin(), label_.end(), kNoSegment);
-  std::fill(ground_.begin(), ground_.end(), std::uint8_t{0});
+  float* const range = range_.data();
+  std::int32_t* const index = index_.data();
+  std::int32_t* const label = label_.data();
+  const std::uint32_t rows = rows_;
+  const std::uint32_t cols = cols_;
+  const std::size_t stride = stride_;
+  // Only the labels are reset (range / index are read where a label says the cell is filled).
+  for (std::uint32_t r = 0; r < rows; ++r) {
+    std::fill_n(label + cell_of(r, 0), cols, kNoSegment);
+  }
   const float min_r2 = params_.min_range * params_.min_range;
   const float max_r2 = params_.max_range * params_.max_range;
   const std::size_t n = std::min(points.size(), max_points_);
+  std::uint32_t projected = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const LidarPoint& p = points[i];
-    if (p.ring >= rows_ || p.azimuth_cdeg >= 36000) continue;
+    if (p.ring >= rows || p.azimuth_cdeg >= 36000) continue;
+    const std::uint32_t col = static_cast<std::uint32_t>(p.azimuth_cdeg) * cols / 36000U;
+    const std::size_t cell = (p.ring + std::size_t{1}) * stride + col + 1;
+    if (label[cell] != kNoSegment) continue;  // keep the first (in-range) return of a cell
     const float r2 = p.x * p.x + p.y * p.y + p.z * p.z;
     if (!(r2 >= min_r2 && r2 <= max_r2)) continue;  // also rejects NaN
-    const std::uint32_t col = static_cast<std::uint32_t>(p.azimuth_cdeg) * cols_ / 36000U;
-    const std::size_t cell = static_cast<std::size_t>(p.ring) * cols_ + col;
-    if (range_[cell] > 0.F) continue;  // keep the first return of a cell
-    range_[cell] = std::sqrt(r2);
-    index_[cell] = static_cast<std::int32_t>(i);
-    label_[cell] = kUnlabelled;
-    ++stats_.projected;
+    label[cell] = kUnlabelled;
+    range[cell] = std::sqrt(r2);
+    index[cell] = static_cast<std::int32_t>(i);
+    ++projected;
   }
+  stats_.projected = projected;
 }
 
 void FeatureExtractor::mark_ground(std::span<const LidarPoint> points) {
+  if (ground_rings_ < 2) return;
+  const std::int32_t* const index = index_.data();
+  std::int32_t* const label = label_.data();
+  const std::size_t stride = stride_;
+  const float tan_slope = tan_ground_slope_;
+  std::uint32_t ground = 0;
+  const auto mark = [&](std::size_t cell) {
+    ground += label[cell] != kGround ? 1U : 0U;
+    label[cell] = kGround;
+  };
+  // Column by column, so that the upper point of one ring pair is the lower of the next.
   for (std::uint32_t c = 0; c < cols_; ++c) {
+    std::size_t lo = cell_of(0, c);
+    const LidarPoint* a = label[lo] != kNoSegment ? &points[static_cast<std::size_t>(index[lo])] : nullptr;
     for (std::uint32_t r = 0; r + 1 < ground_rings_; ++r) {
-      const std::size_t lo = static_cast<std::size_t>(r) * cols_ + c;
-      const std::size_t hi = lo + cols_;
-      if (range_[lo] <= 0.F || range_[hi] <= 0.F) continue;
-      const LidarPoint& a = points[static_cast<std::size_t>(index_[lo])];
-      const LidarPoint& b = points[static_cast<std::size_t>(index_[hi])];
-      const float dx = b.x - a.x, dy = b.y - a.y, dz = b.z - a.z;
-      const float horizontal = std::sqrt(dx * dx + dy * dy);
-      // |atan2(dz, horizontal) - mount| <= slope; without a mount angle as a tangent compare.
-      const bool flat = mount_rad_ == 0.F ? std::fabs(dz) <= tan_ground_slope_ * horizontal
-                                          : std::fabs(std::atan2(dz, horizontal) - mount_rad_) <=
-                                                max_ground_slope_rad_;
-      if (flat) {
-        ground_[lo] = 1;
-        ground_[hi] = 1;
+      const std::size_t hi = lo + stride;
+      const LidarPoint* b =
+          label[hi] != kNoSegment ? &points[static_cast<std::size_t>(index[hi])] : nullptr;
+      if (a != nullptr && b != nullptr) {
+        const float dx = b->x - a->x, dy = b->y - a->y, dz = b->z - a->z;
+        const float horizontal = std::sqrt(dx * dx + dy * dy);
+        // |atan2(dz, horizontal) - mount| <= slope; without a mount angle as a tangent compare.
+        const bool flat = mount_rad_ == 0.F ? std::fabs(dz) <= tan_slope * horizontal
+                                            : std::fabs(std::atan2(dz, horizontal) - mount_rad_) <=
+                                                  max_ground_slope_rad_;
+        if (flat) {
+          mark(lo);
+          mark(hi);
+        }
       }
+      a = b;
+      lo = hi;
     }
   }
-  for (std::size_t cell = 0; cell < ground_.size(); ++cell) {
-    if (ground_[cell] != 0) {
-      label_[cell] = kNoSegment;
-      ++stats_.ground;
-    }
-  }
+  stats_.ground = ground;
 }
 
 FeaturePoint FeatureExtractor::to_feature(const LidarPoint& p) const {
@@ -147,11 +177,10 @@ void FeatureExtractor::extract(std::span<const LidarPoint> points, FeatureSet& o
   build_segmented_cloud();
   compute_curvature();
   reject_unreliable();
-  less_flat_candidates_.clear();
+  out.less_flat.clear();
   for (std::uint32_t r = 0; r < rows_; ++r) {
     select_ring(r, points, out);
   }
-  downsampler_.downsample(less_flat_candidates_.span(), params_.less_flat_voxel, out.less_flat);
 }
 
 }  // namespace lins::estimator

@@ -10,58 +10,73 @@
 namespace lins::estimator {
 
 void FeatureExtractor::compute_curvature() {
-  const auto n = static_cast<std::int32_t>(seg_size_);
-  for (std::int32_t i = 0; i < n; ++i) {
-    const auto ui = static_cast<std::size_t>(i);
-    picked_[ui] = 0;
-    kind_[ui] = 0;
-    curvature_[ui] = 0.F;
-    if (i < 5 || i + 5 >= n) continue;
-    float diff = -10.F * seg_[ui].range;
-    for (std::int32_t k = -5; k <= 5; ++k) {
-      if (k != 0) diff += seg_[static_cast<std::size_t>(i + k)].range;
-    }
-    curvature_[ui] = diff * diff;
+  // Straight loops over the range array (vectorised); the sum runs in the same order for every
+  // point, so the result does not depend on how the loop is vectorised.
+  const std::size_t n = seg_size_;
+  const float* const r = seg_range_.data();
+  float* const curv = curvature_.data();
+  std::fill(curv, curv + std::min<std::size_t>(n, 5), 0.F);
+  for (std::size_t i = 5; i + 5 < n; ++i) {
+    float diff = -10.F * r[i];
+    diff += r[i - 5];
+    diff += r[i - 4];
+    diff += r[i - 3];
+    diff += r[i - 2];
+    diff += r[i - 1];
+    diff += r[i + 1];
+    diff += r[i + 2];
+    diff += r[i + 3];
+    diff += r[i + 4];
+    diff += r[i + 5];
+    curv[i] = diff * diff;
   }
+  if (n > 5) std::fill(curv + std::max<std::size_t>(n - 5, 5), curv + n, 0.F);
+  std::fill(kind_.begin(), kind_.begin() + static_cast<std::ptrdiff_t>(n), std::int8_t{0});
 }
 
 void FeatureExtractor::reject_unreliable() {
-  const auto n = static_cast<std::int32_t>(seg_size_);
+  const std::size_t n = seg_size_;
+  const float* const r = seg_range_.data();
+  const std::uint16_t* const col = seg_col_.data();
+  std::uint8_t* const picked = picked_.data();
   const float gap = params_.occlusion_gap;
   const float ratio = params_.parallel_ratio;
-  for (std::int32_t i = 5; i + 6 < n; ++i) {
-    const auto ui = static_cast<std::size_t>(i);
-    const float d1 = seg_[ui].range;
-    const float d2 = seg_[ui + 1].range;
-    const int col_diff =
-        std::abs(static_cast<int>(seg_[ui + 1].col) - static_cast<int>(seg_[ui].col));
-    if (col_diff < 10) {
-      // Occlusion: the farther side of a depth jump is hidden from the next scan's viewpoint.
-      if (d1 - d2 > gap) {
-        for (std::int32_t k = 0; k <= 5; ++k) picked_[static_cast<std::size_t>(i - k)] = 1;
-      } else if (d2 - d1 > gap) {
-        for (std::int32_t k = 1; k <= 6; ++k) picked_[static_cast<std::size_t>(i + k)] = 1;
-      }
+  std::fill(picked, picked + n, std::uint8_t{0});
+  if (n < 12) return;
+  // Beam nearly parallel to the surface: both neighbours far in range (vectorised pass).
+  for (std::size_t i = 5; i + 6 < n; ++i) {
+    const float d1 = r[i];
+    const bool far_prev = std::fabs(r[i - 1] - d1) > ratio * d1;
+    const bool far_next = std::fabs(r[i + 1] - d1) > ratio * d1;
+    picked[i] = static_cast<std::uint8_t>(far_prev & far_next);
+  }
+  // Occlusion: the farther side of a depth jump is hidden from the next scan's viewpoint.
+  for (std::size_t i = 5; i + 6 < n; ++i) {
+    const float jump = r[i] - r[i + 1];
+    if (!(std::fabs(jump) > gap)) continue;
+    if (std::abs(static_cast<int>(col[i + 1]) - static_cast<int>(col[i])) >= 10) continue;
+    if (jump > 0.F) {
+      std::fill(picked + i - 5, picked + i + 1, std::uint8_t{1});
+    } else {
+      std::fill(picked + i + 1, picked + i + 7, std::uint8_t{1});
     }
-    // Beam nearly parallel to the surface: both neighbours far in range.
-    const float dprev = std::fabs(seg_[ui - 1].range - d1);
-    const float dnext = std::fabs(d2 - d1);
-    if (dprev > ratio * d1 && dnext > ratio * d1) picked_[ui] = 1;
   }
 }
 
 void FeatureExtractor::suppress_neighbours(std::int32_t k) {
   const auto n = static_cast<std::int32_t>(seg_size_);
-  picked_[static_cast<std::size_t>(k)] = 1;
+  const std::uint16_t* const col = seg_col_.data();
+  std::uint8_t* const picked = picked_.data();
+  picked[k] = 1;
   for (std::int32_t l = 1; l <= 5 && k + l < n; ++l) {
-    const auto a = static_cast<std::size_t>(k + l);
-    if (std::abs(static_cast<int>(seg_[a].col) - static_cast<int>(seg_[a - 1].col)) > 10) break;
-    picked_[a] = 1;
+    const std::int32_t a = k + l;
+    if (std::abs(static_cast<int>(col[a]) - static_cast<int>(col[a - 1])) > 10) break;
+    picked[a] = 1;
   }
   for (std::int32_t l = 1; l <= 5 && k - l >= 0; ++l) {
-    const auto a = static_cast<std::size_t>(k - l);
-    if (std::abs(static_cast<int>(seg_[a].col) - static_cast<int>(seg_[a + 1].col)) > 10) break;
-    picked_[a] = 1;
+    const std::int32_t a = k - l;
+    if (std::abs(static_cast<int>(col[a]) - static_cast<int>(col[a + 1])) > 10) break;
+    picked[a] = 1;
   }
 }
 
@@ -69,6 +84,7 @@ void FeatureExtractor::select_ring(std::uint32_t ring, std::span<const LidarPoin
                                    FeatureSet& out) {
   const std::int32_t start = ring_start_[ring];
   const std::int32_t end = ring_end_[ring];
+  less_flat_size_ = 0;
   if (end - start < 6) return;
   const auto sectors = static_cast<std::int32_t>(std::max<std::uint32_t>(1, params_.sectors));
   for (std::int32_t s = 0; s < sectors; ++s) {
@@ -77,6 +93,13 @@ void FeatureExtractor::select_ring(std::uint32_t ring, std::span<const LidarPoin
     if (sp >= ep) continue;
     select_sector(sp, ep, points, out);
   }
+  const std::int32_t* const candidates = less_flat_.data();
+  VoxelDownsampler::append_ring_runs(
+      less_flat_size_,
+      [points, candidates](std::size_t i) -> const LidarPoint& {
+        return points[static_cast<std::size_t>(candidates[i])];
+      },
+      params_.less_flat_voxel, out.less_flat);
 }
 
 void FeatureExtractor::select_sector(std::int32_t sp, std::int32_t ep,
@@ -84,34 +107,41 @@ void FeatureExtractor::select_sector(std::int32_t sp, std::int32_t ep,
   // Keys: float bits (monotonic for c >= 0) << 32 | index. Only edge candidates
   // (c > edge_threshold, not ground) are sorted in full; for the flat ones a partial sort of
   // the few lowest is enough (each pick suppresses at most 10 neighbours).
-  const auto key_of = [this](std::size_t k) {
-    return (static_cast<std::uint64_t>(std::bit_cast<std::uint32_t>(curvature_[k])) << 32) |
-           static_cast<std::uint64_t>(k);
-  };
+  const float* const curv = curvature_.data();
+  const std::uint8_t* const seg_ground = seg_ground_.data();
+  const std::int32_t* const seg_point = seg_point_.data();
+  const std::uint8_t* const picked = picked_.data();
+  std::int8_t* const kind = kind_.data();
   const auto idx = [](std::uint64_t key) { return static_cast<std::int32_t>(key & 0xFFFFFFFFULL); };
-  std::uint64_t* edge_keys = sort_keys_.data();
-  std::uint64_t* flat_keys = sort_keys_.data() + sort_keys_.size() / 2;
+  std::uint64_t* const edge_keys = sort_keys_.data();
+  std::uint64_t* const flat_keys = sort_keys_.data() + sort_keys_.size() / 2;
+  const float edge_threshold = params_.edge_threshold;
+  const float surf_threshold = params_.surf_threshold;
   std::size_t n_edge = 0, n_flat = 0;
   for (std::int32_t k = sp; k <= ep; ++k) {
-    const auto uk = static_cast<std::size_t>(k);
-    const float c = curvature_[uk];
-    if (c > params_.edge_threshold && seg_[uk].ground == 0) edge_keys[n_edge++] = key_of(uk);
-    if (c < params_.surf_threshold) flat_keys[n_flat++] = key_of(uk);
+    const float c = curv[k];
+    const std::uint64_t key =
+        (static_cast<std::uint64_t>(std::bit_cast<std::uint32_t>(c)) << 32) |
+        static_cast<std::uint32_t>(k);
+    // Branch-free appends: the key is written either way, the count moves only when it counts.
+    edge_keys[n_edge] = key;
+    n_edge += static_cast<std::size_t>(c > edge_threshold && seg_ground[k] == 0);
+    flat_keys[n_flat] = key;
+    n_flat += static_cast<std::size_t>(c < surf_threshold);
   }
   std::sort(edge_keys, edge_keys + n_edge);
   std::uint32_t edges = 0;
   for (std::size_t j = n_edge; j-- > 0;) {
     const std::int32_t k = idx(edge_keys[j]);
-    const auto uk = static_cast<std::size_t>(k);
-    if (picked_[uk] != 0) continue;
+    if (picked[k] != 0) continue;
     ++edges;
-    const FeaturePoint f = to_feature(points[static_cast<std::size_t>(seg_[uk].point)]);
+    const FeaturePoint f = to_feature(points[static_cast<std::size_t>(seg_point[k])]);
     if (edges <= params_.max_sharp) {
-      kind_[uk] = 2;
+      kind[k] = 2;
       out.sharp.push_back(f);
       out.less_sharp.push_back(f);
     } else if (edges <= params_.max_less_sharp) {
-      kind_[uk] = 1;
+      kind[k] = 1;
       out.less_sharp.push_back(f);
     } else {
       break;
@@ -128,19 +158,20 @@ void FeatureExtractor::select_sector(std::int32_t sp, std::int32_t ep,
       sorted = n_flat;
     }
     const std::int32_t k = idx(flat_keys[j]);
-    const auto uk = static_cast<std::size_t>(k);
-    if (picked_[uk] != 0) continue;
+    if (picked[k] != 0) continue;
     ++flats;
-    kind_[uk] = -1;
-    out.flat.push_back(to_feature(points[static_cast<std::size_t>(seg_[uk].point)]));
+    kind[k] = -1;
+    out.flat.push_back(to_feature(points[static_cast<std::size_t>(seg_point[k])]));
     suppress_neighbours(k);
   }
+  // The rest of the sector (not sharp / less sharp) is less flat; downsampled per ring.
+  std::int32_t* const less_flat = less_flat_.data();
+  std::size_t m = less_flat_size_;
   for (std::int32_t k = sp; k <= ep; ++k) {
-    const auto uk = static_cast<std::size_t>(k);
-    if (kind_[uk] <= 0) {
-      less_flat_candidates_.push_back(to_feature(points[static_cast<std::size_t>(seg_[uk].point)]));
-    }
+    less_flat[m] = seg_point[k];  // branch-free append
+    m += kind[k] <= 0 ? 1 : 0;
   }
+  less_flat_size_ = m;
 }
 
 }  // namespace lins::estimator

@@ -33,7 +33,13 @@ std::uint32_t FeatureVoxelMap::bucket(std::int32_t ix, std::int32_t iy, std::int
 void FeatureVoxelMap::build(std::span<const FeaturePoint> points, float voxel) {
   size_ = std::min(points.size(), sorted_.size());
   inv_voxel_ = 1.F / voxel;
-  std::fill(start_.begin(), start_.end(), 0U);
+  // The table in use is sized by this scan's point count (at least 2 buckets per point), not
+  // by the capacity, so that clearing and the prefix sums cost O(n).
+  const std::size_t table = std::min(next_pow2(2 * size_ + 16), start_.size() - 1);
+  mask_ = static_cast<std::uint32_t>(table - 1);
+  const auto used = static_cast<std::ptrdiff_t>(table + 1);
+  std::fill(start_.begin(), start_.begin() + used, 0U);
+  std::uint32_t max_ring = 0;
   for (std::size_t i = 0; i < size_; ++i) {
     const FeaturePoint& p = points[i];
     const std::uint32_t b = bucket(static_cast<std::int32_t>(std::floor(p.x * inv_voxel_)),
@@ -41,19 +47,21 @@ void FeatureVoxelMap::build(std::span<const FeaturePoint> points, float voxel) {
                                    static_cast<std::int32_t>(std::floor(p.z * inv_voxel_)));
     bucket_of_[i] = b;
     ++start_[b + 1];
+    max_ring = std::max<std::uint32_t>(max_ring, p.ring);
   }
-  for (std::size_t b = 1; b < start_.size(); ++b) start_[b] += start_[b - 1];
+  rings_ = std::min<std::size_t>(max_ring + 1U, LidarGeometry::kMaxRings);
+  for (std::size_t b = 1; b <= table; ++b) start_[b] += start_[b - 1];
   // Scatter in input order (stable): start_[b] is used as the running cursor, then restored.
   for (std::size_t i = 0; i < size_; ++i) {
     sorted_[start_[bucket_of_[i]]++] = points[i];
   }
-  for (std::size_t b = start_.size() - 1; b > 0; --b) start_[b] = start_[b - 1];
+  for (std::size_t b = table; b > 0; --b) start_[b] = start_[b - 1];
   start_[0] = 0;
 }
 
 void FeatureVoxelMap::gather(float x, float y, float z, float max_d2, RingBest& out) const {
-  out.first.fill(Best{kInf, -1});
-  out.second.fill(Best{kInf, -1});
+  std::fill_n(out.first.begin(), rings_, Best{kInf, -1});
+  std::fill_n(out.second.begin(), rings_, Best{kInf, -1});
   const auto cx = static_cast<std::int32_t>(std::floor(x * inv_voxel_));
   const auto cy = static_cast<std::int32_t>(std::floor(y * inv_voxel_));
   const auto cz = static_cast<std::int32_t>(std::floor(z * inv_voxel_));
@@ -63,6 +71,7 @@ void FeatureVoxelMap::gather(float x, float y, float z, float max_d2, RingBest& 
     for (std::int32_t dy = -1; dy <= 1; ++dy) {
       for (std::int32_t dz = -1; dz <= 1; ++dz) {
         const std::uint32_t b = bucket(cx + dx, cy + dy, cz + dz);
+        if (start_[b] == start_[b + 1]) continue;  // empty
         if (std::find(visited.begin(), visited.begin() + static_cast<std::ptrdiff_t>(n_visited),
                       b) != visited.begin() + static_cast<std::ptrdiff_t>(n_visited)) {
           continue;  // two voxels hashed to one bucket: visit it once
@@ -72,7 +81,7 @@ void FeatureVoxelMap::gather(float x, float y, float z, float max_d2, RingBest& 
           const FeaturePoint& p = sorted_[i];
           const float ex = p.x - x, ey = p.y - y, ez = p.z - z;
           const float d2 = ex * ex + ey * ey + ez * ez;
-          if (d2 > max_d2 || p.ring >= LidarGeometry::kMaxRings) continue;
+          if (d2 > max_d2 || p.ring >= rings_) continue;
           Best& f = out.first[p.ring];
           Best& s = out.second[p.ring];
           if (d2 < f.d2) {
@@ -93,7 +102,7 @@ bool FeatureVoxelMap::find_neighbours(float x, float y, float z, float max_dista
   gather(x, y, z, max_distance * max_distance, rb);
   std::int32_t ring = -1;
   float best = kInf;
-  for (std::size_t r = 0; r < rb.first.size(); ++r) {
+  for (std::size_t r = 0; r < rings_; ++r) {
     if (rb.first[r].d2 < best) {
       best = rb.first[r].d2;
       ring = static_cast<std::int32_t>(r);
@@ -125,7 +134,7 @@ bool FeatureVoxelMap::find_neighbours(float x, float y, float z, float max_dista
     sel_ring[pos] = r;
   };
   const std::int32_t lo = std::max(0, ring - 2);
-  const std::int32_t hi = std::min(static_cast<std::int32_t>(rb.first.size()) - 1, ring + 2);
+  const std::int32_t hi = std::min(static_cast<std::int32_t>(rings_) - 1, ring + 2);
   for (std::int32_t r = lo; r <= hi; ++r) {
     const auto ur = static_cast<std::size_t>(r);
     consider(rb.first[ur], static_cast<std::uint8_t>(r));

@@ -59,9 +59,9 @@ ImuNoiseDensity noise_from_config(const ImuNoise& n) {
   return ImuNoiseDensity{n.accel_density, n.gyro_density, n.accel_bias_walk, n.gyro_bias_walk};
 }
 
-LidarInertialOdometry::LidarInertialOdometry(const Config& config, const LidarGeometry& geometry,
-                                             const EstimatorParams& params)
-    : LidarInertialOdometry(config.extrinsic, config.imu.noise, geometry, params) {}
+LidarInertialOdometry::LidarInertialOdometry(const Config& config, const LidarGeometry& geometry)
+    : LidarInertialOdometry(config.extrinsic, config.imu.noise, geometry,
+                            params_from_config(config.estimator)) {}
 
 LidarInertialOdometry::LidarInertialOdometry(const ExtrinsicConfig& extrinsic,
                                              const ImuNoise& noise, const LidarGeometry& geometry,
@@ -73,7 +73,8 @@ LidarInertialOdometry::LidarInertialOdometry(const ExtrinsicConfig& extrinsic,
       deskewer_(params.imu_buffer),
       imu_(params.imu_buffer),
       prev_edges_(extractor_.max_edges()),
-      prev_planes_(extractor_.max_planes()) {
+      prev_planes_(extractor_.max_planes()),
+      consistency_(params.filter.consistency_window, params.filter.max_mean_nis) {
   raw_.reserve(extractor_.max_edges(), extractor_.max_planes());
   deskewed_.reserve(extractor_.max_edges(), extractor_.max_planes());
 }
@@ -199,10 +200,10 @@ void LidarInertialOdometry::deskew_features(const Scan& scan, bool corrected) {
     deskewer_.apply(raw_.flat.span(), scan.start_time, deskewed_.flat);
     return;
   }
+  // With the estimate: only the sets the next scan matches against (and the mapping stage
+  // consumes); sharp / flat keep their prior deskew, used by this scan's update.
   deskewer_.prepare(extrinsic_, filter_.state().q.toRotationMatrix(), filter_.state().p);
-  deskewer_.apply(raw_.sharp.span(), scan.start_time, deskewed_.sharp);
   deskewer_.apply(raw_.less_sharp.span(), scan.start_time, deskewed_.less_sharp);
-  deskewer_.apply(raw_.flat.span(), scan.start_time, deskewed_.flat);
   deskewer_.apply(raw_.less_flat.span(), scan.start_time, deskewed_.less_flat);
 }
 
@@ -290,9 +291,21 @@ OdometryResult LidarInertialOdometry::process_scan(const Scan& scan) {
   result.timings.update_ns = elapsed_ns(t);
 
   result.reset_reason = check_divergence(report);
+  const bool inconsistent =
+      consistency_.add(report.nis, report.applied ? report.nis_dof : 0U);  // issue 7
+  result.nis = report.applied ? report.nis : 0.0;
+  result.mean_nis = consistency_.mean();
   if (result.reset_reason != ResetReason::kNone) {
     reset_to_last_good(scan.end_time - t_prev);
+    consistency_.clear();
     result.status = OdometryStatus::kReset;
+  } else if (inconsistent) {
+    // Lidar and IMU disagree scan after scan (wrong extrinsic, miscalibrated IMU): the update
+    // is kept (the lidar usually still constrains the motion) but the pose is degraded.
+    result.status = OdometryStatus::kDegenerate;
+    result.inconsistent = true;
+    ++counters_.degenerate_scans;
+    ++counters_.inconsistent_scans;
   } else if (!report.applied || report.degenerate_directions > 0) {
     result.status = OdometryStatus::kDegenerate;
     ++counters_.degenerate_scans;

@@ -1,6 +1,7 @@
 // Point-cloud segmentation on the range image (LeGO-LOAM): breadth-first growth with the angle
 // criterion, small clusters dropped, then the segmented cloud ordered ring by ring.
 #include <algorithm>
+#include <bit>
 
 #include "lins/estimator/feature_extractor.hpp"
 
@@ -8,11 +9,13 @@ namespace lins::estimator {
 
 void FeatureExtractor::segment() {
   std::int32_t next_label = 1;
-  const std::size_t cells = label_.size();
-  for (std::size_t cell = 0; cell < cells; ++cell) {
-    if (label_[cell] == kUnlabelled) {
-      grow_cluster(static_cast<std::int32_t>(cell), next_label);
-      if (label_[cell] != kOutlier) {
+  const std::int32_t* const label = label_.data();
+  for (std::uint32_t r = 0; r < rows_; ++r) {
+    const std::size_t first = cell_of(r, 0);
+    for (std::size_t cell = first; cell < first + cols_; ++cell) {
+      if (label[cell] != kUnlabelled) continue;
+      grow_cluster(static_cast<std::uint32_t>(cell), r, next_label);
+      if (label[cell] != kOutlier) {
         ++next_label;
         ++stats_.clusters;
       }
@@ -20,72 +23,92 @@ void FeatureExtractor::segment() {
   }
 }
 
-void FeatureExtractor::grow_cluster(std::int32_t seed, std::int32_t label) {
-  const auto cols = static_cast<std::int32_t>(cols_);
-  const auto rows = static_cast<std::int32_t>(rows_);
-  std::fill(ring_hit_.begin(), ring_hit_.end(), std::uint8_t{0});
-  std::size_t head = 0;
-  std::size_t tail = 0;
-  queue_[tail++] = seed;
-  label_[static_cast<std::size_t>(seed)] = label;
-  while (head < tail) {
-    const std::int32_t cell = queue_[head++];
-    const std::int32_t r = cell / cols;
-    const std::int32_t c = cell % cols;
-    ring_hit_[static_cast<std::size_t>(r)] = 1;
-    const float d_here = range_[static_cast<std::size_t>(cell)];
-    for (int n = 0; n < 4; ++n) {
-      std::int32_t nr = r, nc = c;
-      if (n == 0) nr = r - 1;
-      if (n == 1) nr = r + 1;
-      if (n == 2) nc = c == 0 ? cols - 1 : c - 1;
-      if (n == 3) nc = c == cols - 1 ? 0 : c + 1;
-      if (nr < 0 || nr >= rows) continue;
-      const std::int32_t ncell = nr * cols + nc;
-      const auto un = static_cast<std::size_t>(ncell);
-      if (label_[un] != kUnlabelled) continue;
-      const float d_there = range_[un];
-      const float d1 = std::max(d_here, d_there);
-      const float d2 = std::min(d_here, d_there);
-      const bool vertical = n < 2;
-      const std::size_t pair = static_cast<std::size_t>(std::min(r, nr));
-      const float cos_a = vertical ? v_cos_[pair] : h_cos_;
-      const float sin_cot = vertical ? v_sin_cot_[pair] : h_sin_cot_;
-      // beta = atan2(d2 sin a, d1 - d2 cos a) > theta, without trigonometry per pair.
-      if (d1 - d2 * cos_a < d2 * sin_cot) {
-        label_[un] = label;
-        queue_[tail++] = ncell;
-      }
+void FeatureExtractor::grow_cluster(std::uint32_t seed_cell, std::uint32_t seed_ring,
+                                    std::int32_t label) {
+  const std::uint32_t cols = cols_;
+  const std::uint32_t stride = stride_;
+  const float* const range = range_.data();
+  std::int32_t* const lab = label_.data();
+  std::uint32_t* const queue = queue_.data();
+  const float h_cos = h_cos_, h_sin_cot = h_sin_cot_;
+  const float* const v_cos = v_cos_.data();
+  const float* const v_sin_cot = v_sin_cot_.data();
+  // Queue entries carry the ring, so a vertical step is one addition to the entry.
+  const std::uint32_t vertical_step = stride + (1U << kRingShift);
+  std::uint32_t head = 0;
+  std::uint32_t tail = 0;
+  std::uint32_t ring_mask = 0;  // rows <= LidarGeometry::kMaxRings = 32
+  queue[tail++] = seed_cell | seed_ring << kRingShift;
+  lab[seed_cell] = label;
+  // beta = atan2(d2 sin a, d1 - d2 cos a) > theta, without trigonometry per pair. The guard
+  // rows and columns are never kUnlabelled, so an out-of-image entry is never queued.
+  const auto visit = [&](std::uint32_t entry, float d_here, float cos_a, float sin_cot) {
+    const std::uint32_t ncell = entry & kCellMask;
+    if (lab[ncell] != kUnlabelled) return;
+    const float d_there = range[ncell];
+    const float d1 = std::max(d_here, d_there);
+    const float d2 = std::min(d_here, d_there);
+    if (d1 - d2 * cos_a < d2 * sin_cot) {
+      lab[ncell] = label;
+      queue[tail++] = entry;
     }
+  };
+  while (head < tail) {
+    const std::uint32_t entry = queue[head++];
+    const std::uint32_t cell = entry & kCellMask;
+    const std::uint32_t r = entry >> kRingShift;
+    ring_mask |= 1U << r;
+    const float d_here = range[cell];
+    // Ring pairs (r - 1, r) and (r, r + 1).
+    visit(entry - vertical_step, d_here, v_cos[r], v_sin_cot[r]);
+    visit(entry + vertical_step, d_here, v_cos[r + 1], v_sin_cot[r + 1]);
+    // Column neighbours; across the 0 / 360 deg seam through the guard columns.
+    visit(lab[cell - 1] == kWrap ? entry + cols - 1 : entry - 1, d_here, h_cos, h_sin_cot);
+    visit(lab[cell + 1] == kWrap ? entry + 1 - cols : entry + 1, d_here, h_cos, h_sin_cot);
   }
-  std::uint32_t rings = 0;
-  for (const std::uint8_t hit : ring_hit_) rings += hit;
+  const auto rings = static_cast<std::uint32_t>(std::popcount(ring_mask));
   const bool feasible =
       tail >= params_.segment_min_points ||
       (tail >= params_.segment_valid_points && rings >= params_.segment_valid_rings);
   if (!feasible) {
-    for (std::size_t i = 0; i < tail; ++i) label_[static_cast<std::size_t>(queue_[i])] = kOutlier;
-    stats_.outliers += static_cast<std::uint32_t>(tail);
+    for (std::uint32_t i = 0; i < tail; ++i) lab[queue[i] & kCellMask] = kOutlier;
+    stats_.outliers += tail;
   }
 }
 
 void FeatureExtractor::build_segmented_cloud() {
-  seg_size_ = 0;
-  const std::uint32_t stride = std::max<std::uint32_t>(1, params_.ground_column_stride);
+  const std::uint32_t cols = cols_;
+  const float* const range = range_.data();
+  const std::int32_t* const index = index_.data();
+  const std::int32_t* const label = label_.data();
+  const std::uint8_t* const ground_kept = ground_kept_.data();
+  float* const seg_range = seg_range_.data();
+  std::int32_t* const seg_point = seg_point_.data();
+  std::uint16_t* const seg_col = seg_col_.data();
+  std::uint8_t* const seg_ground = seg_ground_.data();
+  std::size_t n = 0;
   for (std::uint32_t r = 0; r < rows_; ++r) {
-    ring_start_[r] = static_cast<std::int32_t>(seg_size_) + 5;
-    for (std::uint32_t c = 0; c < cols_; ++c) {
-      const std::size_t cell = static_cast<std::size_t>(r) * cols_ + c;
-      const bool ground = ground_[cell] != 0;
-      const std::int32_t lab = label_[cell];
-      if (!ground && (lab <= 0 || lab == kOutlier)) continue;
-      if (ground && c % stride != 0 && c > 5 && c + 5 < cols_) continue;
-      seg_[seg_size_++] = SegPoint{range_[cell], index_[cell], static_cast<std::uint16_t>(c),
-                                   static_cast<std::uint8_t>(r), static_cast<std::uint8_t>(ground)};
+    ring_start_[r] = static_cast<std::int32_t>(n) + 5;
+    const std::size_t first = cell_of(r, 0);
+    for (std::uint32_t c = 0; c < cols; ++c) {
+      const std::size_t cell = first + c;
+      const std::int32_t lab = label[cell];
+      const bool is_ground = lab == kGround;
+      // Accepted segments, and the ground subsampled by column (ground_kept_).
+      const bool segment = static_cast<std::uint32_t>(lab - 1) <
+                           static_cast<std::uint32_t>(kOutlier - 1);  // 0 < lab < kOutlier
+      const bool keep = is_ground ? ground_kept[c] != 0 : segment;
+      // Branch-free append: the slot is written either way, the count moves only when kept.
+      seg_range[n] = range[cell];
+      seg_point[n] = index[cell];
+      seg_col[n] = static_cast<std::uint16_t>(c);
+      seg_ground[n] = static_cast<std::uint8_t>(is_ground);
+      n += keep ? 1 : 0;
     }
-    ring_end_[r] = static_cast<std::int32_t>(seg_size_) - 1 - 5;
+    ring_end_[r] = static_cast<std::int32_t>(n) - 1 - 5;
   }
-  stats_.segmented = static_cast<std::uint32_t>(seg_size_);
+  seg_size_ = n;
+  stats_.segmented = static_cast<std::uint32_t>(n);
 }
 
 }  // namespace lins::estimator

@@ -1,64 +1,35 @@
 #include "lins/estimator/voxel_downsampler.hpp"
 
-#include <cmath>
-#include <cstdint>
-
 namespace lins::estimator {
-namespace {
 
-struct VoxelKey {
-  std::int32_t x, y, z;
-  std::uint8_t ring;
-  bool operator==(const VoxelKey&) const = default;
-};
-
-VoxelKey key_of(const FeaturePoint& p, float inv) {
-  return VoxelKey{static_cast<std::int32_t>(std::floor(p.x * inv)),
-                  static_cast<std::int32_t>(std::floor(p.y * inv)),
-                  static_cast<std::int32_t>(std::floor(p.z * inv)), p.ring};
+void VoxelDownsampler::append_centroid(const Sums& s, std::uint8_t ring,
+                                       FixedVector<FeaturePoint>& out) noexcept {
+  const float inv_n = 1.F / static_cast<float>(s.n);
+  FeaturePoint f;
+  f.x = s.x * inv_n;
+  f.y = s.y * inv_n;
+  f.z = s.z * inv_n;
+  f.intensity = s.intensity * inv_n;
+  // The integer mean truncated toward zero, through double: exact while |sum| < 2^53 (runs of
+  // fewer than 2^22 points), and a double division is several times faster than an int64 one.
+  f.time_ns = static_cast<std::int32_t>(static_cast<double>(s.time_ns) / static_cast<double>(s.n));
+  f.ring = ring;
+  out.push_back(f);
 }
-
-}  // namespace
 
 void VoxelDownsampler::downsample(std::span<const FeaturePoint> in, float voxel,
                                   FixedVector<FeaturePoint>& out) {
   out.clear();
-  if (in.empty()) return;
-  const float inv = 1.F / voxel;
-  float sx = 0.F, sy = 0.F, sz = 0.F, si = 0.F;
-  std::int64_t st = 0;
-  std::uint32_t n = 0;
-  VoxelKey current = key_of(in[0], inv);
-  std::uint8_t ring = in[0].ring;
-  const auto flush = [&] {
-    const float inv_n = 1.F / static_cast<float>(n);
-    FeaturePoint f;
-    f.x = sx * inv_n;
-    f.y = sy * inv_n;
-    f.z = sz * inv_n;
-    f.intensity = si * inv_n;
-    f.time_ns = static_cast<std::int32_t>(st / static_cast<std::int64_t>(n));
-    f.ring = ring;
-    out.push_back(f);
-  };
-  for (const FeaturePoint& p : in) {
-    const VoxelKey k = key_of(p, inv);
-    if (!(k == current) && n > 0) {
-      flush();
-      sx = sy = sz = si = 0.F;
-      st = 0;
-      n = 0;
-    }
-    current = k;
-    ring = p.ring;
-    sx += p.x;
-    sy += p.y;
-    sz += p.z;
-    si += p.intensity;
-    st += p.time_ns;
-    ++n;
+  // Runs never span two rings: downsample each stretch of one ring on its own.
+  std::size_t begin = 0;
+  while (begin < in.size()) {
+    std::size_t end = begin + 1;
+    while (end < in.size() && in[end].ring == in[begin].ring) ++end;
+    const std::span<const FeaturePoint> ring = in.subspan(begin, end - begin);
+    append_ring_runs(ring.size(), [ring](std::size_t i) -> const FeaturePoint& { return ring[i]; },
+                     voxel, out);
+    begin = end;
   }
-  if (n > 0) flush();
 }
 
 }  // namespace lins::estimator

@@ -11,6 +11,7 @@ ScanToMapParams fine_params() {
   p.max_iterations = 12;
   // Keyframe copies are downsampled: a direction is weak only when its information is very low.
   p.degenerate_eigenvalue = 10.0;
+  p.keep_tilt = true;  // a loop corrects x, y, z and yaw (roll, pitch are gravity-observable)
   return p;
 }
 }  // namespace

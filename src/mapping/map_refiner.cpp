@@ -8,9 +8,16 @@
 
 namespace lins::mapping {
 
+namespace {
+ScanToMapParams sized(ScanToMapParams p, std::uint32_t features) {
+  p.max_features = features;
+  return p;
+}
+}  // namespace
+
 MapRefiner::MapRefiner(const MapRefinerParams& params)
     : params_(params),
-      matcher_(params.matcher),
+      matcher_(sized(params.matcher, params.max_match_edges + params.max_match_planes)),
       edges_(params.edge_map),
       planes_(params.plane_map),
       match_edges_(params.max_match_edges),
@@ -75,8 +82,9 @@ MappingOutput MapRefiner::process(const MappingInput& in) {
   const Eigen::Isometry3d guess = correction_ * in.odometry_pose;
   Eigen::Isometry3d pose = guess;
   if (keyframes_ > 0) {
-    const ScanToMapResult r = matcher_.match(guess, strided(in.edges_body, match_edges_),
-                                             strided(in.planes_body, match_planes_), edges_, planes_);
+    const ScanToMapResult r =
+        matcher_.match(guess, strided(in.edges_body, match_edges_),
+                       strided(in.planes_body, match_planes_), edges_, planes_);
     out.iterations = r.iterations;
     out.edge_matches = r.edge_matches;
     out.plane_matches = r.plane_matches;

@@ -1,6 +1,7 @@
 #include "lins/mapping/scan_to_map.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 
 namespace lins::mapping {
@@ -31,58 +32,48 @@ void spread(const Neighbours& nb, Eigen::Vector3d& c, Eigen::Matrix3d& cov) {
   }
 }
 
+constexpr int kNeighbours = 5;
+
 }  // namespace
 
-// Residual r along unit direction `dir` at world point R p_b + t. With the right perturbation
-// T <- T * exp([dtheta, 0]) and t <- t + dt: dr/d(dtheta) = -dir^T R [p_b]x, dr/d(dt) = dir^T.
-void ScanToMapMatcher::add_residual(const Eigen::Vector3d& dir, double r,
-                                    const Eigen::Vector3d& p_body, const Eigen::Matrix3d& rot,
-                                    Normal6& acc) const {
-  Eigen::Matrix<double, 1, 6> j;
-  j.head<3>() = -dir.transpose() * rot * skew(p_body);
-  j.tail<3>() = dir.transpose();
-  const double a = std::abs(r);
-  const double w = a <= params_.huber_delta ? 1.0 : params_.huber_delta / a;  // Huber
-  acc.jtj.noalias() += w * j.transpose() * j;
-  acc.jtr.noalias() += w * j.transpose() * r;
-  acc.abs_residual_sum += a;
+ScanToMapMatcher::ScanToMapMatcher(const ScanToMapParams& params) : params_(params) {
+  corr_.reserve(params.max_features);
 }
 
-void ScanToMapMatcher::accumulate_edges(const Eigen::Isometry3d& pose,
-                                        std::span<const Eigen::Vector3f> pts, const VoxelMap& map,
-                                        Normal6& acc) const {
-  const Eigen::Matrix3d rot = pose.linear();
+void ScanToMapMatcher::search_edges(const Eigen::Isometry3d& pose,
+                                    std::span<const Eigen::Vector3f> pts, const VoxelMap& map) {
   Neighbours nb;
   for (const Eigen::Vector3f& pb : pts) {
+    if (corr_.size() == corr_.capacity()) return;
     const Eigen::Vector3d p_body = pb.cast<double>();
     const Eigen::Vector3d pw = pose * p_body;
-    map.nearest(pw.cast<float>(), 5, params_.max_neighbour_dist, nb);
-    if (nb.count < 5) continue;
+    map.nearest(pw.cast<float>(), kNeighbours, params_.max_neighbour_dist, nb);
+    if (nb.count < kNeighbours) continue;
     Eigen::Vector3d c;
     Eigen::Matrix3d cov;
     spread(nb, c, cov);
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+    es.computeDirect(cov);
     const Eigen::Vector3d ev = es.eigenvalues();                                 // ascending
     if (ev(2) < static_cast<double>(params_.edge_line_ratio) * ev(1)) continue;  // not a line
-    const Eigen::Vector3d u = es.eigenvectors().col(2);
+    const Eigen::Vector3d u = es.eigenvectors().col(2).normalized();
     const Eigen::Vector3d e = (pw - c) - u * u.dot(pw - c);  // perpendicular offset
     const double r = e.norm();
-    if (r < 1e-9 || r > 1.0) continue;
-    add_residual(e / r, r, p_body, rot, acc);
-    ++acc.edges;
+    if (r > 1.0) continue;
+    corr_.push_back({p_body, c, u, 0.0, true});
+    ++edges_;
   }
 }
 
-void ScanToMapMatcher::accumulate_planes(const Eigen::Isometry3d& pose,
-                                         std::span<const Eigen::Vector3f> pts, const VoxelMap& map,
-                                         Normal6& acc) const {
-  const Eigen::Matrix3d rot = pose.linear();
+void ScanToMapMatcher::search_planes(const Eigen::Isometry3d& pose,
+                                     std::span<const Eigen::Vector3f> pts, const VoxelMap& map) {
   Neighbours nb;
   for (const Eigen::Vector3f& pb : pts) {
+    if (corr_.size() == corr_.capacity()) return;
     const Eigen::Vector3d p_body = pb.cast<double>();
     const Eigen::Vector3d pw = pose * p_body;
-    map.nearest(pw.cast<float>(), 5, params_.max_neighbour_dist, nb);
-    if (nb.count < 5) continue;
+    map.nearest(pw.cast<float>(), kNeighbours, params_.max_neighbour_dist, nb);
+    if (nb.count < kNeighbours) continue;
     // Plane through the neighbours' centroid, normal = direction of least spread. (LOAM's
     // n.x + 1 = 0 least-squares form breaks down for planes through the map origin.)
     Eigen::Vector3d c;
@@ -90,6 +81,9 @@ void ScanToMapMatcher::accumulate_planes(const Eigen::Isometry3d& pose,
     spread(nb, c, cov);
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
     es.computeDirect(cov);
+    const Eigen::Vector3d lam = es.eigenvalues();  // ascending
+    // Neighbours along one scan ring are a line: its "normal" is arbitrary about the line.
+    if (lam(0) > static_cast<double>(params_.plane_flatness) * lam(1)) continue;
     const Eigen::Vector3d n = es.eigenvectors().col(0).normalized();
     const double d = -n.dot(c);
     bool planar = true;
@@ -97,55 +91,120 @@ void ScanToMapMatcher::accumulate_planes(const Eigen::Isometry3d& pose,
       planar = std::abs(n.dot(nb.points[static_cast<std::size_t>(i)].cast<double>()) + d) <=
                static_cast<double>(params_.max_plane_fit_error);
     }
-    if (!planar) continue;
-    const double r = n.dot(pw) + d;
-    if (std::abs(r) > 1.0) continue;
-    add_residual(n, r, p_body, rot, acc);
-    ++acc.planes;
+    if (!planar || std::abs(n.dot(pw) + d) > 1.0) continue;
+    corr_.push_back({p_body, c, n, d, false});
+    ++planes_;
   }
+}
+
+// Residual r along unit direction `dir` at world point R p_b + t. With the right perturbation
+// T <- T * exp([dtheta, 0]) and t <- t + dt: dr/d(dtheta) = -dir^T R [p_b]x = (p_b x R^T dir)^T,
+// dr/d(dt) = dir^T.
+void ScanToMapMatcher::accumulate(const Eigen::Isometry3d& pose, Normal6& acc) const {
+  const Eigen::Matrix3d rot = pose.linear();
+  for (const Correspondence& c : corr_) {
+    const Eigen::Vector3d pw = pose * c.p_body;
+    Eigen::Vector3d dir;
+    double r = 0.0;
+    if (c.edge) {
+      const Eigen::Vector3d e = (pw - c.a) - c.u * c.u.dot(pw - c.a);
+      r = e.norm();
+      if (r < 1e-9) continue;
+      dir = e / r;
+    } else {
+      dir = c.u;
+      r = c.u.dot(pw) + c.d;
+    }
+    Eigen::Matrix<double, 6, 1> j;
+    j.head<3>() = c.p_body.cross(rot.transpose() * dir);
+    j.tail<3>() = dir;
+    const double a = std::abs(r);
+    const double w = a <= params_.huber_delta ? 1.0 : params_.huber_delta / a;  // Huber
+    acc.jtj.noalias() += (w * j) * j.transpose();
+    acc.jtr.noalias() += (w * r) * j;
+    acc.abs_residual_sum += a;
+  }
+}
+
+// Gauss-Newton step with solution remapping: directions of weak information are not updated.
+// With keep_tilt the step is restricted to dx = B y, y = [world yaw, dt] (B: 6 x 4).
+Eigen::Matrix<double, 6, 1> ScanToMapMatcher::solve(const Normal6& acc, const Eigen::Matrix3d& rot,
+                                                    std::uint8_t& degenerate_mask) const {
+  degenerate_mask = 0;
+  Eigen::Matrix<double, 6, 1> dx = Eigen::Matrix<double, 6, 1>::Zero();
+  if (!params_.keep_tilt) {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> es(acc.jtj);
+    for (int i = 0; i < 6; ++i) {
+      if (es.eigenvalues()(i) < params_.degenerate_eigenvalue) {
+        degenerate_mask = static_cast<std::uint8_t>(degenerate_mask | (1U << i));
+        continue;
+      }
+      const auto v = es.eigenvectors().col(i);
+      dx -= v * (v.dot(acc.jtr) / es.eigenvalues()(i));
+    }
+    return dx;
+  }
+  Eigen::Matrix<double, 6, 4> b = Eigen::Matrix<double, 6, 4>::Zero();
+  b.block<3, 1>(0, 0) = rot.transpose().col(2);  // body-frame axis of a world-z rotation
+  b.block<3, 3>(3, 1).setIdentity();
+  const Eigen::Matrix4d h = b.transpose() * acc.jtj * b;
+  const Eigen::Vector4d g = b.transpose() * acc.jtr;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> es(h);
+  Eigen::Vector4d y = Eigen::Vector4d::Zero();
+  for (int i = 0; i < 4; ++i) {
+    if (es.eigenvalues()(i) < params_.degenerate_eigenvalue) {
+      degenerate_mask = static_cast<std::uint8_t>(degenerate_mask | (1U << i));
+      continue;
+    }
+    const auto v = es.eigenvectors().col(i);
+    y -= v * (v.dot(g) / es.eigenvalues()(i));
+  }
+  return b * y;
 }
 
 ScanToMapResult ScanToMapMatcher::match(const Eigen::Isometry3d& guess,
                                         std::span<const Eigen::Vector3f> edges_body,
                                         std::span<const Eigen::Vector3f> planes_body,
-                                        const VoxelMap& edge_map, const VoxelMap& plane_map) const {
+                                        const VoxelMap& edge_map, const VoxelMap& plane_map) {
   ScanToMapResult res;
   res.pose = guess;
+  Eigen::Isometry3d searched_at = guess;
+  bool search = true;
   for (int it = 0; it < params_.max_iterations; ++it) {
+    if (search) {
+      corr_.clear();
+      edges_ = 0;
+      planes_ = 0;
+      search_edges(res.pose, edges_body, edge_map);
+      search_planes(res.pose, planes_body, plane_map);
+      searched_at = res.pose;
+      ++res.searches;
+      search = false;
+    }
     Normal6 acc;
-    accumulate_edges(res.pose, edges_body, edge_map, acc);
-    accumulate_planes(res.pose, planes_body, plane_map, acc);
-    res.edge_matches = acc.edges;
-    res.plane_matches = acc.planes;
+    accumulate(res.pose, acc);
+    res.edge_matches = edges_;
+    res.plane_matches = planes_;
     res.iterations = it + 1;
-    const int n = acc.edges + acc.planes;
+    const int n = edges_ + planes_;
     if (n < params_.min_correspondences) {
       res.ok = false;
       return res;
     }
     res.mean_abs_residual = acc.abs_residual_sum / n;
     res.information = acc.jtj;
-    // Degeneracy: directions of weak information are not updated (solution remapping).
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> es(acc.jtj);
-    const Eigen::Matrix<double, 6, 1> ev = es.eigenvalues();
-    const Eigen::Matrix<double, 6, 6> v = es.eigenvectors();
-    Eigen::Matrix<double, 6, 1> dx = Eigen::Matrix<double, 6, 1>::Zero();
-    res.degenerate_mask = 0;
-    for (int i = 0; i < 6; ++i) {
-      if (ev(i) < params_.degenerate_eigenvalue) {
-        res.degenerate_mask = static_cast<std::uint8_t>(res.degenerate_mask | (1U << i));
-        continue;
-      }
-      dx -= v.col(i) * (v.col(i).dot(acc.jtr) / ev(i));
-    }
+    const Eigen::Matrix<double, 6, 1> dx = solve(acc, res.pose.linear(), res.degenerate_mask);
     if (!dx.allFinite()) {
       res.ok = false;
       return res;
     }
     res.pose.linear() = res.pose.linear() * so3_exp(dx.head<3>());
     res.pose.translation() += dx.tail<3>();
+    const Eigen::Isometry3d moved = searched_at.inverse() * res.pose;
+    search = moved.translation().norm() > params_.reassociate_translation ||
+             Eigen::AngleAxisd(moved.linear()).angle() > params_.reassociate_rotation;
     if (dx.head<3>().norm() < params_.converged_rotation &&
-        dx.tail<3>().norm() < params_.converged_translation) {
+        dx.tail<3>().norm() < params_.converged_translation && !search) {
       break;
     }
   }

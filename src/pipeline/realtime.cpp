@@ -70,3 +70,22 @@ void parse_thread_settings(const std::string& text, RealtimeConfig& config) {
 }
 
 }  // namespace lins::pipeline
+
+namespace lins::pipeline {
+
+RealtimeConfig merge_realtime(const RealtimeConfig& file, const RealtimeConfig& command_line) {
+  RealtimeConfig out = file;
+  out.mlockall = file.mlockall || command_line.mlockall;
+  const ThreadRealtime unset{};
+  const auto pick = [&unset](ThreadRealtime& o, const ThreadRealtime& cli) {
+    if (!(cli == unset)) o = cli;
+  };
+  pick(out.lidar_rx, command_line.lidar_rx);
+  pick(out.imu_rx, command_line.imu_rx);
+  pick(out.estimator, command_line.estimator);
+  pick(out.mapping, command_line.mapping);
+  pick(out.output, command_line.output);
+  return out;
+}
+
+}  // namespace lins::pipeline

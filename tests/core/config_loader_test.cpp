@@ -118,7 +118,7 @@ TEST(core_config, PartialFileOverridesOnlyItsKeys) {
 
 TEST(core_config_error, UnknownKeysNameKeyAndLine) {
   expect_error("lidar:\n  port: 2368\n  prot: 1\n", "lidar.prot", 3, "unknown key");
-  expect_error("lidar:\n  port: 2368\nestimator:\n  x: 1\n", "estimator", 3, "unknown key");
+  expect_error("lidar:\n  port: 2368\npipeline:\n  x: 1\n", "pipeline", 3, "unknown key");
   expect_error("imu:\n  noise:\n    accel_densty: 1\n", "imu.noise.accel_densty", 3, "unknown key");
 }
 

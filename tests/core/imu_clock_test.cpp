@@ -1,5 +1,6 @@
 // ImuClock: UtcTime, SampleTimeFine mapped with jitter and +-15 ppm drift (error bound),
-// uint32 wrap, device reset, anchored replay without receive times, fallbacks.
+// uint32 wrap, device reset, host clock steps (absorbed), anchored replay without receive times,
+// fallbacks.
 #include "lins/core/imu_clock.hpp"
 
 #include <gtest/gtest.h>
@@ -104,19 +105,37 @@ TEST(core_imu_clock, HostStallBacklogIsNotAReset) {
   EXPECT_LE(worst, kJitterBound);
 }
 
-TEST(core_imu_clock, ReceiveClockStepForwardIsDetectedAfterOneSecond) {
+/// Maximum mapping error after 2 s when the host clock steps by `step` at sample `at`; the
+/// mapped times must stay on the pre-step receive clock (the run clock does not step).
+TimeNs max_error_with_host_step(TimeNs step, std::int64_t at, ImuClock& clock) {
   SimulatedImu sim;
-  ImuClock clock;
-  int resets = 0;
-  for (std::int64_t i = 0; i < 4000; ++i) {
+  TimeNs worst = 0;
+  for (std::int64_t i = 0; i < 8000; ++i) {
     auto s = sim.at(i);
-    if (i >= 2000) s.receive += 2 * kNsPerSec;  // NTP stepped the host clock
-    resets += clock.resolve(ImuTimeFields{std::nullopt, 0, s.stf}, s.receive)->reset ? 1 : 0;
+    if (i >= at) s.receive += step;  // NTP stepped the host clock
+    const auto r = clock.resolve(ImuTimeFields{std::nullopt, 0, s.stf}, s.receive);
+    EXPECT_FALSE(r->reset) << i;
+    if (i >= 800) worst = std::max(worst, abs_ns(r->time - (s.event + kBaseLatency)));
   }
-  EXPECT_EQ(resets, 1);
-  const auto s = sim.at(4000);
-  const auto r = clock.resolve(ImuTimeFields{std::nullopt, 0, s.stf}, s.receive + 2 * kNsPerSec);
-  EXPECT_LE(abs_ns(r->time - (s.event + 2 * kNsPerSec + kBaseLatency)), 3'000'000);
+  return worst;
+}
+
+TEST(core_imu_clock, ReceiveClockStepForwardIsAbsorbed) {
+  // Detected after 1 s of late samples (a shorter run is a stall); mapped on the pre-step clock
+  // meanwhile, then re-anchored: the error bound holds throughout, nothing is reset.
+  ImuClock clock;
+  EXPECT_LE(max_error_with_host_step(2 * kNsPerSec, 2000, clock), kJitterBound);
+  EXPECT_EQ(clock.stats().resets, 0U);
+  EXPECT_EQ(clock.stats().receive_steps, 1U);
+  EXPECT_NEAR(static_cast<double>(clock.stats().receive_correction_ns), -2e9, 25e3);
+}
+
+TEST(core_imu_clock, ReceiveClockStepBackIsAbsorbed) {
+  ImuClock clock;
+  EXPECT_LE(max_error_with_host_step(-kNsPerSec, 2000, clock), kJitterBound);
+  EXPECT_EQ(clock.stats().resets, 0U);
+  EXPECT_EQ(clock.stats().receive_steps, 1U);
+  EXPECT_NEAR(static_cast<double>(clock.stats().receive_correction_ns), 1e9, 25e3);
 }
 
 TEST(core_imu_clock, ForwardDeviceJumpIsAClockStep) {

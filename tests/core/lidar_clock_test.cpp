@@ -1,8 +1,11 @@
-// LidarClock: the top of the hour in both directions, reordering, unlocked sensors, RS-16.
+// LidarClock: the top of the hour in both directions, reordering, unlocked sensors, RS-16,
+// receive (host) clock steps absorbed and sensor clock steps followed.
 #include "lins/core/lidar_clock.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <vector>
 
 namespace lins {
@@ -108,6 +111,64 @@ TEST(core_lidar_clock, GpsLockGainedIsAStepThenLocked) {
   }
   EXPECT_EQ(clock.stats().clock_steps, 1U);
   EXPECT_EQ(clock.stats().lock_changes, 1U);
+}
+
+/// A GPS-locked VLP-16 (sensor = true time) received with `latency(n)`, host clock stepped by
+/// `step` from packet `at` on. Returns the largest |resolved - true| over the packets.
+TimeNs worst_error_with_host_step(LidarClock& clock, TimeNs step, int at, int packets) {
+  const TimeNs period = 1'327'104;
+  TimeNs worst = 0;
+  for (int n = 0; n < packets; ++n) {
+    const TimeNs t = kHour0 + 20 * 60 * kNsPerSec + n * period;
+    const TimeNs latency = 200'000 + (n * 7919 % 13) * 100'000;
+    const LidarTime r = clock.resolve(velodyne(t), t + latency + (n >= at ? step : 0));
+    EXPECT_TRUE(r.locked) << n;
+    const TimeNs e = r.time - (t - t % kNsPerUs);
+    worst = std::max(worst, e < 0 ? -e : e);
+  }
+  return worst;
+}
+
+TEST(core_lidar_clock, ReceiveClockStepBackIsAbsorbed) {
+  // NTP steps the host clock back 1 s under a GPS-locked sensor: the resolved times stay on the
+  // sensor's timeline (no 1 s jump back, still locked), the step is counted, not a clock step.
+  LidarClock clock(250 * kNsPerMs);
+  EXPECT_EQ(worst_error_with_host_step(clock, -kNsPerSec, 2000, 6000), 0);
+  EXPECT_EQ(clock.stats().receive_steps, 1U);
+  EXPECT_EQ(clock.stats().clock_steps, 0U);
+  EXPECT_EQ(clock.stats().lock_changes, 0U);
+  EXPECT_LE(std::llabs(clock.stats().receive_correction_ns - kNsPerSec), kNsPerUs);  // us stamps
+  EXPECT_LE(std::llabs(clock.stats().offset_ns - 200'000), 1'000);
+}
+
+TEST(core_lidar_clock, ReceiveClockStepForwardIsAbsorbed) {
+  LidarClock clock(250 * kNsPerMs);
+  EXPECT_EQ(worst_error_with_host_step(clock, 2 * kNsPerSec, 2000, 6000), 0);
+  EXPECT_EQ(clock.stats().receive_steps, 1U);
+  EXPECT_EQ(clock.stats().clock_steps, 0U);
+  EXPECT_LE(std::llabs(clock.stats().receive_correction_ns + 2 * kNsPerSec), kNsPerUs);
+}
+
+TEST(core_lidar_clock, UnlockedSensorKeepsItsSpacingAcrossAHostStep) {
+  // Free-running sensor 7 min ahead, mapped onto the host clock; the host steps back 1 s: the
+  // mapped times keep the sensor spacing (no 1 s jump back), on the pre-step receive clock.
+  LidarClock clock(250 * kNsPerMs);
+  const TimeNs period = 1'327'104;
+  TimeNs prev = 0;
+  for (int n = 0; n < 6000; ++n) {
+    const TimeNs host = kHour0 + n * period;
+    const TimeNs latency = 200'000 + (n * 7919 % 13) * 100'000;
+    const LidarTime r = clock.resolve(velodyne(host + 7 * 60 * kNsPerSec),
+                                      host + latency - (n >= 3000 ? kNsPerSec : 0));
+    EXPECT_FALSE(r.locked);
+    if (n > 0) {
+      EXPECT_NEAR(static_cast<double>(r.time - prev), static_cast<double>(period), 1e3) << n;
+    }
+    EXPECT_LE(std::llabs(r.time - (host + 200'000)), 1'300'000) << n;
+    prev = r.time;
+  }
+  EXPECT_EQ(clock.stats().receive_steps, 1U);
+  EXPECT_EQ(clock.stats().clock_steps, 0U);
 }
 
 TEST(core_lidar_clock, RoboSenseUtcPassesThroughWithTheSameCheck) {

@@ -1,5 +1,6 @@
 // ScanAssembler on synthetic packets: point-level cuts at several rpm and cut angles, loss and
-// reorder accounting, pool exhaustion, overflow, forced cuts and no allocation per packet.
+// reorder accounting (inside a scan and around the cut: the reorder window), pool exhaustion,
+// overflow, forced cuts and no allocation per packet.
 #include "lins/core/scan_assembler.hpp"
 
 #include <gtest/gtest.h>
@@ -35,9 +36,9 @@ struct Collected {
   std::vector<std::vector<LidarPoint>> points;
 };
 
-/// Feeds packets [0, n) except `skip`, releasing every scan after copying it.
-Collected run(ScanAssembler& sa, const SyntheticLidar& lidar, std::int64_t n,
-              const std::set<std::int64_t>& skip = {}, bool flush = false) {
+/// Feeds packets in `order` (packet numbers), releasing every scan after copying it.
+Collected run_order(ScanAssembler& sa, const SyntheticLidar& lidar,
+                    const std::vector<std::int64_t>& order, bool flush = true) {
   Collected out;
   auto pkt = std::make_unique<PacketPoints>();
   auto take = [&](std::optional<ScanHandle> s) {
@@ -47,13 +48,37 @@ Collected run(ScanAssembler& sa, const SyntheticLidar& lidar, std::int64_t n,
       EXPECT_TRUE(sa.release(s->pool_index));
     }
   };
-  for (std::int64_t i = 0; i < n; ++i) {
-    if (skip.count(i)) continue;
+  for (const std::int64_t i : order) {
     lidar.fill(i, *pkt);
     take(sa.process(*pkt, lidar.packet_time(i)));
   }
   if (flush) take(sa.flush());
   return out;
+}
+
+/// Feeds packets [0, n) except `skip`.
+Collected run(ScanAssembler& sa, const SyntheticLidar& lidar, std::int64_t n,
+              const std::set<std::int64_t>& skip = {}, bool flush = false) {
+  std::vector<std::int64_t> order;
+  for (std::int64_t i = 0; i < n; ++i) {
+    if (skip.count(i) == 0) order.push_back(i);
+  }
+  return run_order(sa, lidar, order, flush);
+}
+
+/// Packets [0, n) with every `every`-th one swapped with its predecessor (the reliability test's
+/// fault: neighbours delivered in the wrong order).
+std::vector<std::int64_t> swapped_neighbours(std::int64_t n, std::int64_t every,
+                                             std::size_t* swaps = nullptr) {
+  std::vector<std::int64_t> order;
+  for (std::int64_t i = 0; i < n; ++i) order.push_back(i);
+  std::size_t count = 0;
+  for (std::int64_t i = every; i < n; i += every) {
+    std::swap(order[static_cast<std::size_t>(i)], order[static_cast<std::size_t>(i - 1)]);
+    ++count;
+  }
+  if (swaps != nullptr) *swaps = count;
+  return order;
 }
 
 /// Every scan holds exactly the points of one revolution (by the cut), consecutive.
@@ -184,6 +209,108 @@ TEST(core_scan_assembler, MergesReorderedPacketsAndDropsLateOnes) {
   EXPECT_EQ(points, rev0);
 }
 
+TEST(core_scan_assembler, SwappedNeighboursStayInTheirRevolutionAtAnyRpm) {
+  // Every 7th packet swapped with its predecessor: several swaps fall on a cut (the packet after
+  // the cut arrives first). Each scan must still be exactly its revolution, with no extra cuts.
+  for (const bool dual : {false, true}) {
+    for (const double rpm : {300.0, 600.0, 1200.0}) {
+      SyntheticLidar lidar;
+      lidar.rpm = rpm;
+      lidar.dual = dual;
+      lidar.start_cdeg = 4321;
+      ScanAssembler sa(config_with(0.0), geometry16());
+      const double packets_per_rev =
+          60.0 / rpm / (lidar.columns_per_packet() * SyntheticLidar::kColumnNs * 1e-9);
+      const auto n = static_cast<std::int64_t>(packets_per_rev * 8.5);
+      std::size_t swaps = 0;
+      const Collected got = run_order(sa, lidar, swapped_neighbours(n, 7, &swaps));
+      SCOPED_TRACE(std::to_string(rpm) + " rpm, dual " + std::to_string(dual));
+      expect_exact_revolutions(got, lidar, 0, n);
+      EXPECT_EQ(got.scans.size(), 9U);
+      EXPECT_EQ(sa.counters().reordered_packets, swaps);
+      EXPECT_EQ(sa.counters().late_packets, 0U);
+      EXPECT_EQ(sa.counters().late_points, 0U);
+      EXPECT_EQ(sa.counters().missing_packets, 0U);
+      std::uint64_t per_scan_missing = 0;
+      for (const Scan& s : got.scans) per_scan_missing += s.missing_packets;
+      EXPECT_EQ(per_scan_missing, 0U);
+    }
+  }
+}
+
+/// Packet numbers 0..n with packet `which` moved `delay` positions later.
+std::vector<std::int64_t> delayed(std::int64_t n, std::int64_t which, std::int64_t delay) {
+  std::vector<std::int64_t> order;
+  for (std::int64_t i = 0; i < n; ++i) {
+    if (i != which) order.push_back(i);
+    if (i == which + delay) order.push_back(which);
+  }
+  return order;
+}
+
+/// The last packet number whose first point is before the first cut at 0 deg.
+std::int64_t last_packet_before_cut(const SyntheticLidar& lidar) {
+  std::int64_t k = 0;
+  while (lidar.revolution((k + 1) * lidar.columns_per_packet(), 0) == 0) ++k;
+  return k;
+}
+
+TEST(core_scan_assembler, ReorderWindowMergesAPacketDelayedPastTheCut) {
+  SyntheticLidar lidar;
+  const std::int64_t k = last_packet_before_cut(lidar);  // straddles the cut or ends before it
+  for (std::int64_t delay = 1; delay <= static_cast<std::int64_t>(ScanAssembler::kReorderWindow);
+       ++delay) {
+    ScanAssembler sa(config_with(0.0), geometry16());
+    const std::int64_t n = 200;
+    const Collected got = run_order(sa, lidar, delayed(n, k, delay));
+    SCOPED_TRACE("delay " + std::to_string(delay));
+    expect_exact_revolutions(got, lidar, 0, n);
+    EXPECT_EQ(sa.counters().reordered_packets, 1U);
+    EXPECT_EQ(sa.counters().late_packets + sa.counters().late_points, 0U);
+    EXPECT_EQ(sa.counters().missing_packets, 0U);
+  }
+}
+
+TEST(core_scan_assembler, PacketDelayedBeyondTheWindowIsLateAndCutsNothing) {
+  SyntheticLidar lidar;
+  const std::int64_t k = last_packet_before_cut(lidar) - 1;  // entirely before the cut
+  const auto delay = static_cast<std::int64_t>(ScanAssembler::kReorderWindow) + 3;
+  ScanAssembler sa(config_with(0.0), geometry16());
+  const std::int64_t n = 200;
+  const Collected got = run_order(sa, lidar, delayed(n, k, delay));
+  // Same scans as without the fault, minus packet k's points in the first one.
+  ASSERT_EQ(got.scans.size(), 3U);
+  std::size_t rev0 = 0;
+  for (std::int64_t c = 0; c < n * 24; ++c) rev0 += lidar.revolution(c, 0) == 0 ? 16 : 0;
+  EXPECT_EQ(got.points[0].size(), rev0 - 24U * 16U);
+  EXPECT_EQ(sa.counters().late_packets, 1U);
+  EXPECT_EQ(sa.counters().missing_packets, 0U);  // its gap is not a loss either
+  EXPECT_EQ(got.scans[0].missing_packets, 1U);   // (the scan was handed out before it came)
+}
+
+TEST(core_scan_assembler, StraddlingPacketBeyondTheWindowDropsOnlyItsOldPoints) {
+  SyntheticLidar lidar;
+  lidar.start_cdeg = 100;  // the cut falls inside a packet
+  std::int64_t k = 0;      // the packet holding the cut
+  while (lidar.revolution((k + 1) * lidar.columns_per_packet() - 1, 0) == 0) ++k;
+  ASSERT_EQ(lidar.revolution(k * lidar.columns_per_packet(), 0), 0);
+  const auto delay = static_cast<std::int64_t>(ScanAssembler::kReorderWindow) + 2;
+  ScanAssembler sa(config_with(0.0), geometry16());
+  const std::int64_t n = 200;
+  const Collected got = run_order(sa, lidar, delayed(n, k, delay));
+  ASSERT_EQ(got.scans.size(), 3U);  // no spurious cut from the old points
+  std::size_t old_points = 0;
+  for (std::int64_t c = k * 24; c < (k + 1) * 24; ++c) {
+    old_points += lidar.revolution(c, 0) == 0 ? 16 : 0;
+  }
+  EXPECT_EQ(sa.counters().late_points, old_points);
+  EXPECT_EQ(sa.counters().missing_packets, 0U);
+  // Its new-revolution points joined scan 1 (which is otherwise exact).
+  std::size_t rev1 = 0;
+  for (std::int64_t c = 0; c < n * 24; ++c) rev1 += lidar.revolution(c, 0) == 1 ? 16 : 0;
+  EXPECT_EQ(got.points[1].size(), rev1);
+}
+
 TEST(core_scan_assembler, DropsRepeatedDatagrams) {
   SyntheticLidar lidar;
   ScanAssembler sa(config_with(0.0), geometry16());
@@ -289,9 +416,10 @@ TEST(core_scan_assembler, NoAllocationPerPacketAfterConstruction) {
   lidar.rpm = 1200;
   ScanAssembler sa(config_with(45.0), geometry16());
   auto pkt = std::make_unique<PacketPoints>();
+  const std::vector<std::int64_t> order = swapped_neighbours(2000, 5);  // reordering included
   std::size_t scans = 0;
   test::AllocationScope scope;
-  for (std::int64_t i = 0; i < 2000; ++i) {
+  for (const std::int64_t i : order) {
     lidar.fill(i, *pkt);
     for (auto s = sa.process(*pkt, lidar.packet_time(i)); s; s = sa.poll()) {
       ++scans;

@@ -11,3 +11,16 @@ if(TARGET lins-sim AND TARGET linsd AND TARGET lins-eval)
     add_dependencies(e2e_test lins-sim linsd lins-eval)
   endif()
 endif()
+
+# Live (issue 6): lins-sim --live -> linsd run (UDP + pseudo-terminal, device configured) ->
+# lins-listen; compared with the deterministic replay of what was sent. About 35 s.
+if(TARGET lins-sim AND TARGET linsd AND TARGET lins-listen)
+  lins_add_gtest(live_test SOURCES live_test.cpp LIBS lins_options lins_sim lins_xsens)
+  if(TARGET live_test)
+    target_compile_definitions(live_test PRIVATE
+      LINS_SIM_EXE="$<TARGET_FILE:lins-sim>" LINSD_EXE="$<TARGET_FILE:linsd>"
+      LINS_LISTEN_EXE="$<TARGET_FILE:lins-listen>"
+      LINS_E2E_WORK="${CMAKE_CURRENT_BINARY_DIR}/work")
+    add_dependencies(live_test lins-sim linsd lins-listen)
+  endif()
+endif()

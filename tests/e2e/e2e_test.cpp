@@ -2,6 +2,8 @@
 // lins-sim (pcap + xlog + ground truth) -> linsd replay --deterministic -> lins-eval.
 #include <gtest/gtest.h>
 
+#include "tests/e2e/e2e_support.hpp"
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -19,19 +21,8 @@ int run(const std::string& cmd) {
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-/// A number from lins-eval's flat JSON ("key": value).
-double json_number(const std::string& json, const std::string& key) {
-  const auto pos = json.find("\"" + key + "\"");
-  if (pos == std::string::npos) return NAN;
-  return std::strtod(json.c_str() + json.find(':', pos) + 1, nullptr);
-}
+using lins::e2e::json_number;
+using lins::e2e::slurp;
 
 struct TumPose {
   double t, x, y, z;
@@ -139,11 +130,11 @@ TEST(E2eStream, OnePosePerImuSampleWithoutJumps) {
   EXPECT_LE(worst_excess, 0.0) << "step at pose " << worst << " exceeds the motion bound";
 }
 
-// Issue 5: with loop closure on, a drive that returns to its start ends within 0.5 m of it.
-// KNOWN GAP (issue 5, open): on city (60 s, seed 1) 7 loops are closed but the end-point error
-// stays 1.41 m (1.45 m without): the anchored error is dominated by the initial roll/pitch,
-// which closing a loop against a map built in the same tilted frame cannot remove.
-TEST(E2eLoop, DISABLED_LoopClosureBringsTheEndPointErrorUnderHalfAMetre) {
+// Issue 5: with loop closure on, the city drive (60 s, seed 1: once round the block, back past
+// its start at ~44 s and on to 58 m from it) ends within 0.5 m of the truth (anchored at the
+// start pose). It was 1.41 m while the map tilted by 1.8 deg in the first acceleration; the
+// refiner and the loop closure now keep the filter's gravity-observable roll and pitch.
+TEST(E2eLoop, LoopClosureBringsTheEndPointErrorUnderHalfAMetre) {
   const Drive d = make_drive("city", 60, 1, "--set mapping.loop_closure=true");
   const std::string mro = evaluate(d, "mapped");
   const double err = json_number(mro, "end_drift_m");

@@ -104,6 +104,31 @@ TEST(EstimatorLio, WrongExtrinsicDegradesResult) {
   EXPECT_GT(bad_rot.final_translation_error, 3.0 * good.final_translation_error);
 }
 
+std::uint32_t inconsistent_scans(const RunSummary& s) {
+  std::uint32_t n = 0;
+  for (const OdometryResult& r : s.results) {
+    if (r.inconsistent) {
+      EXPECT_EQ(r.status, OdometryStatus::kDegenerate);
+      ++n;
+    }
+  }
+  return n;
+}
+
+TEST(EstimatorLio, WrongExtrinsicIsReportedInconsistent) {
+  // Issue 7: a 35 deg roll error of the extrinsic makes the lidar motion disagree with the
+  // IMU's every scan; the windowed NIS test reports it, the right extrinsic never trips it.
+  const Sequence& seq = courtyard_sequence();
+  const RunSummary good = run(seq, seq.lidar_in_body);
+  Eigen::Isometry3d wrong = seq.lidar_in_body;
+  wrong.linear() = Eigen::AngleAxisd(0.61, Eigen::Vector3d::UnitX()) * seq.lidar_in_body.linear();
+  const RunSummary bad = run(seq, wrong);
+  print("rotation off 35 deg", bad);
+  EXPECT_EQ(inconsistent_scans(good), 0U);
+  EXPECT_GT(inconsistent_scans(bad), 0U);
+  for (const OdometryResult& r : bad.results) EXPECT_TRUE(std::isfinite(r.mean_nis));
+}
+
 TEST(EstimatorLio, OpenGroundIsReportedDegenerate) {
   SequenceSpec spec;
   spec.duration_s = 3.0;

@@ -85,6 +85,38 @@ TEST(EstimatorPropagation, CovarianceGrowthMatchesAccelNoiseModel) {
   EXPECT_LT(x.p.norm(), 1e-9);
 }
 
+TEST(EstimatorPropagation, BlockwiseCovarianceEqualsDenseEq10) {
+  // The block-row product must equal the dense Phi P Phi^T + G Q G^T of Eq. (10), (11).
+  std::mt19937 rng(3);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  Eigen::Matrix<double, kStateDim, kStateDim> a;
+  for (int i = 0; i < a.size(); ++i) a(i) = n01(rng);
+  const StateCov p0 = a * a.transpose() * 1e-3;
+  LocalState x;
+  x.q = Quat(Eigen::AngleAxisd(0.4, Vec3(0.3, -0.5, 0.8).normalized()));
+  x.ba = Vec3(0.02, -0.01, 0.03);
+  x.bg = Vec3(0.001, 0.002, -0.003);
+  const ImuReading r0{Vec3(0.5, -0.3, 9.7), Vec3(0.1, -0.2, 0.3)};
+  const ImuReading r1{Vec3(0.7, -0.1, 9.9), Vec3(0.12, -0.25, 0.28)};
+  const double dt = 1.0 / 400.0;
+  ImuNoiseDensity noise;
+  StateCov p = p0;
+  propagate_covariance(p, x, r0, r1, dt, noise);
+
+  const Vec3 w_hat = 0.5 * (r0.gyro + r1.gyro) - x.bg;
+  const Vec3 a_hat = 0.5 * (r0.accel + r1.accel) - x.ba;
+  const Mat3 r_mid = (x.q * exp_quat(0.5 * dt * w_hat)).toRotationMatrix();
+  const StateCov phi = StateCov::Identity() + error_state_transition(r_mid, a_hat, w_hat) * dt;
+  Eigen::Matrix<double, 12, 12> q = Eigen::Matrix<double, 12, 12>::Zero();
+  q.diagonal() << Vec3::Constant(noise.accel * noise.accel / dt),
+      Vec3::Constant(noise.gyro * noise.gyro / dt),
+      Vec3::Constant(noise.accel_bias_walk * noise.accel_bias_walk / dt),
+      Vec3::Constant(noise.gyro_bias_walk * noise.gyro_bias_walk / dt);
+  const NoiseJacobian g = noise_jacobian(r_mid) * dt;
+  const StateCov dense = phi * p0 * phi.transpose() + g * q * g.transpose();
+  EXPECT_LT((p - dense).cwiseAbs().maxCoeff(), 1e-12 * p0.cwiseAbs().maxCoeff());
+}
+
 TEST(EstimatorPropagation, NoisyImuErrorWithinPropagatedCovariance) {
   const test::Trajectory tr = test::vehicle_trajectory(0.5, 2.0);
   ImuNoiseDensity noise;

@@ -133,6 +133,26 @@ TEST_F(MappingScanToMap, RecoversAKnownOffset) {
   EXPECT_GT(r.edge_matches, 50);
 }
 
+TEST_F(MappingScanToMap, KeepTiltCorrectsYawAndTranslationButNotRollPitch) {
+  build(false);
+  const Eigen::Isometry3d truth = make_pose(1.0, 0.3, 1.2, 0.2, 0.02, -0.01);
+  test::observe(scene_, truth, 30.F, 0.01F, 11, edges_, planes_);
+  // Yaw and translation are off; the tilt is right (as from the filter's gravity).
+  const Eigen::Isometry3d guess = make_pose(1.25, 0.1, 1.25, 0.24, 0.02, -0.01);
+  ScanToMapParams params;
+  params.max_iterations = 15;
+  params.keep_tilt = true;
+  const ScanToMapResult r =
+      ScanToMapMatcher(params).match(guess, edges_, planes_, edge_map_, plane_map_);
+  ASSERT_TRUE(r.ok);
+  EXPECT_EQ(r.degenerate_mask, 0);
+  // The world vertical seen in the body (gravity's direction: roll, pitch) is the guess's.
+  EXPECT_LT((r.pose.linear().row(2) - guess.linear().row(2)).norm(), 1e-9);
+  EXPECT_LT((r.pose.translation() - truth.translation()).norm(), 0.02);
+  EXPECT_LT(rot_err(r.pose, truth), 0.002);
+  EXPECT_LE(r.searches, 3) << "correspondences are reused between small steps";
+}
+
 TEST_F(MappingScanToMap, CorridorIsReportedDegenerateAndAlongAxisIsLeftAlone) {
   build(true);
   const Eigen::Isometry3d truth = make_pose(0.0, 0.5, 1.0, 0.0);

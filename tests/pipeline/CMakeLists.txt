@@ -10,6 +10,7 @@ set(pipeline_test_sources
   mavlink_test.cpp
   publisher_test.cpp
   sd_notify_test.cpp
+  latency_histogram_test.cpp
 )
 if(TARGET linsd)
   list(APPEND pipeline_test_sources linsd_cli_test.cpp)
@@ -33,6 +34,16 @@ if(TARGET lins_app AND TARGET lins_fusion)
   endif()
 else()
   lins_add_benchmark(pipeline_bench SOURCES pipeline_bench.cpp LIBS lins_pipeline)
+endif()
+
+# The whole daemon's threaded pipeline in-process with a counting operator new (issue 6).
+if(TARGET lins_app AND TARGET lins-sim AND TARGET lins_estimator AND TARGET lins_io)
+  lins_add_gtest(daemon_alloc_test SOURCES daemon_alloc_test.cpp LIBS lins_app lins_alloc_counter)
+  lins_add_gtest(estimate_fuser_test SOURCES estimate_fuser_test.cpp LIBS lins_app)
+  target_compile_definitions(daemon_alloc_test PRIVATE
+    LINS_SIM_EXE="$<TARGET_FILE:lins-sim>"
+    LINS_DAEMON_TEST_WORK="${CMAKE_CURRENT_BINARY_DIR}/daemon_work")
+  add_dependencies(daemon_alloc_test lins-sim)
 endif()
 
 lins_add_fuzzer(fuzz_pose_protocol SOURCES fuzz_pose_protocol.cpp LIBS lins_pipeline)

@@ -71,14 +71,15 @@ void corrupted_extrinsic(const std::string& set, const std::string& name) {
   record(name, "end drift " + drift + "; " + report(s) + "; clean: " + report(clean));
 }
 
-// KNOWN GAP (issue 7, open): a 35 deg extrinsic rotation error drifts 5.7 m and is not
-// detected as divergence. Disabled until the estimator detects it; gtest lists it as disabled.
-TEST(ReliabilityEstimator, DISABLED_CorruptedExtrinsicRotation) {
+// Issue 7: a wrong extrinsic still drifts (nothing in the data tells the true one), but the
+// lidar / IMU consistency test (windowed NIS of the update, estimator.filter.max_mean_nis)
+// must report it: the scans are degraded and counted.
+TEST(ReliabilityEstimator, CorruptedExtrinsicRotation) {
   corrupted_extrinsic("extrinsic.lidar_in_imu.quaternion=[0.3,0,0,0.954]", "ExtrinsicRoll35deg");
 }
 
-// KNOWN GAP (issue 7, open): a 5 m extrinsic translation error drifts 7 m undetected.
-TEST(ReliabilityEstimator, DISABLED_CorruptedExtrinsicTranslation) {
+// Issue 7: a 5 m extrinsic translation error, likewise.
+TEST(ReliabilityEstimator, CorruptedExtrinsicTranslation) {
   corrupted_extrinsic("extrinsic.lidar_in_imu.translation=[5.3,-0.1,0.8]", "ExtrinsicShift5m");
 }
 

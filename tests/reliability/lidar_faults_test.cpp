@@ -128,9 +128,9 @@ TEST(ReliabilityLidar, DuplicatedPackets) {
   record("DuplicatedPackets", "duplicated " + std::to_string(dup) + " data packets");
 }
 
-// KNOWN GAP (issue 7, open): swapping neighbouring packets makes the assembler cut extra scans
-// (176 instead of 161) and the swaps are under-counted. Disabled until ScanAssembler absorbs them.
-TEST(ReliabilityLidar, DISABLED_ReorderedPackets) {
+// Swapped neighbours: ScanAssembler merges each out-of-order packet into the revolution it
+// belongs to (a cut scan stays open for kReorderWindow packets), so the scans are the clean ones.
+TEST(ReliabilityLidar, ReorderedPackets) {
   require_clean_baseline();
   auto recs = read_pcap(city_drive().pcap());
   std::size_t swapped = 0;
@@ -148,11 +148,19 @@ TEST(ReliabilityLidar, DISABLED_ReorderedPackets) {
   const fs::path pcap = fresh_dir("ReorderedInput") / "reordered.pcap";
   write_pcap(pcap, recs);
   const Outcome o = run_faulted(city_drive(), pcap, "ReorderedPackets");
-  EXPECT_GE(stat(o.stats, "counters.assembler.late_packets") +
-                stat(o.stats, "counters.assembler.missing_packets"),
+  // Every swap is seen (merged or, if too late, dropped), none is mistaken for a loss, and no
+  // revolution is split: the scan count is the clean one.
+  const auto clean = read_stats(city_clean().stats());
+  EXPECT_GE(stat(o.stats, "counters.assembler.reordered_packets") +
+                stat(o.stats, "counters.assembler.late_packets"),
             static_cast<double>(swapped));
+  EXPECT_EQ(stat(o.stats, "counters.assembler.missing_packets"),
+            stat(clean, "counters.assembler.missing_packets"));
+  EXPECT_EQ(stat(o.stats, "counters.assembler.scans"), stat(clean, "counters.assembler.scans"));
   expect_tolerated(o, "ReorderedPackets", 0.95);
-  record("ReorderedPackets", "swapped " + std::to_string(swapped) + " neighbouring pairs");
+  record("ReorderedPackets", "swapped " + std::to_string(swapped) +
+                                 " neighbouring pairs; reordered_packets " +
+                                 fmt(stat(o.stats, "counters.assembler.reordered_packets")));
 }
 
 }  // namespace

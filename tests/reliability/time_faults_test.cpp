@@ -51,9 +51,10 @@ TEST(ReliabilityTime, TopOfHourRolloverInsideCapture) {
   EXPECT_LE(o.metrics.end_drift_m, 2.0 * city_clean_metrics().end_drift_m);
 }
 
-// KNOWN GAP (issue 7, open): a 1 s backwards step of the receive clock shifts scans off the IMU
-// timeline (drift 5.2 m vs 1.0 m). Disabled until LidarClock holds the sensor timeline.
-TEST(ReliabilityTime, DISABLED_ReceiveClockStepsBackwards) {
+// A 1 s backwards step of the receive clock: LidarClock re-anchors the receive clock and keeps
+// the scans on the sensor timeline (0 unlocked packets); the replay merges lidar records by
+// `receive_time + clock().receive_correction_ns`, so scans still follow their IMU data.
+TEST(ReliabilityTime, ReceiveClockStepsBackwards) {
   require_clean_baseline();
   // The host clock is stepped back by 1 s at t = 8 s (NTP correction): every later pcap
   // record stamp is 1 s earlier; the sensor's own stamps are untouched.
@@ -69,6 +70,8 @@ TEST(ReliabilityTime, DISABLED_ReceiveClockStepsBackwards) {
   const double after = start_time(city_drive()) + 10.0;
   EXPECT_GE(static_cast<double>(poses_after(read_tum(o.replay.odometry()), after)),
             0.9 * static_cast<double>(poses_after(read_tum(city_clean().odometry()), after)));
+  // The sensor stays locked: the step is absorbed, not mapped onto the stepped host clock.
+  EXPECT_EQ(stat(o.stats, "counters.lidar_clock.unlocked_packets"), 0.0);
   ASSERT_GT(o.metrics.pairs, 10);
   EXPECT_LE(o.metrics.end_drift_m, 2.0 * city_clean_metrics().end_drift_m);
 }

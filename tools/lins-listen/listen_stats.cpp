@@ -10,6 +10,7 @@ std::uint64_t SequenceTracker::record(std::uint64_t seq) noexcept {
   seq &= mask_;
   if (!started_) {
     started_ = true;
+    first_ = seq;
     last_ = seq;
     return 0;
   }

@@ -17,10 +17,14 @@ class SequenceTracker {
   [[nodiscard]] std::uint64_t missing() const noexcept { return missing_; }
   [[nodiscard]] std::uint64_t gaps() const noexcept { return gaps_; }
   [[nodiscard]] std::uint64_t duplicates_or_reordered() const noexcept { return reordered_; }
+  /// The first and the newest in-order sequence number (0 before the first).
+  [[nodiscard]] std::uint64_t first() const noexcept { return first_; }
+  [[nodiscard]] std::uint64_t last() const noexcept { return last_; }
 
  private:
   std::uint64_t mask_;
   bool started_ = false;
+  std::uint64_t first_ = 0;
   std::uint64_t last_ = 0;
   std::uint64_t received_ = 0;
   std::uint64_t missing_ = 0;

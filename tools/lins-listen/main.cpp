@@ -1,6 +1,6 @@
 // lins-listen: subscribes to the linsd pose stream (linsd protocol or MAVLink ODOMETRY), prints
 // or writes TUM, and reports sequence gaps and latency (receive time - message timestamp)
-// periodically and at the end.
+// periodically and at the end (also as JSON with --report FILE).
 #include <arpa/inet.h>
 #include <net/if.h>
 #include <netinet/in.h>
@@ -45,6 +45,7 @@ struct Options {
   std::string listen = "0.0.0.0:9870";
   std::string format = "auto";
   std::string tum;
+  std::string report;
   bool quiet = false;
   std::uint64_t count = 0;
   double duration = 0.0;
@@ -124,6 +125,29 @@ class Listener {
       std::fprintf(stderr, "[%s]   %s: %llu\n", when, what.c_str(), ull(n));
   }
 
+  /// The final counters as one flat JSON object (--report).
+  void write_report(const std::string& path) const {
+    const bool linsd = linsd_seq_.received() > 0 || mav_seq_.received() == 0;
+    const listen::SequenceTracker& s = linsd ? linsd_seq_ : mav_seq_;
+    std::uint64_t errors = 0;
+    for (const auto& e : errors_) errors += e.second;
+    const double mx = latency_.count() > 0 ? latency_.quantile(1.0) : 0.0;
+    std::ofstream out(path);
+    char buf[1024];
+    std::snprintf(buf, sizeof buf,
+                  "{\"protocol\": \"%s\", \"datagrams\": %llu, \"poses\": %llu, "
+                  "\"heartbeats\": %llu, \"errors\": %llu, \"first_sequence\": %llu, "
+                  "\"last_sequence\": %llu, \"gaps\": %llu, \"missing\": %llu, "
+                  "\"reordered\": %llu, \"latency_n\": %zu, \"latency_p50_ms\": %.6f, "
+                  "\"latency_p99_ms\": %.6f, \"latency_max_ms\": %.6f}\n",
+                  linsd ? "linsd" : "mavlink", ull(datagrams_), ull(poses_), ull(heartbeats_),
+                  ull(errors), ull(s.first()), ull(s.last()), ull(s.gaps()), ull(s.missing()),
+                  ull(s.duplicates_or_reordered()), latency_.count(), latency_.quantile(0.5) * 1e3,
+                  latency_.quantile(0.99) * 1e3, mx * 1e3);
+    out << buf;
+    if (!out) throw std::runtime_error("cannot write " + path);
+  }
+
   [[nodiscard]] std::uint64_t poses() const noexcept { return poses_; }
 
  private:
@@ -184,6 +208,8 @@ bool parse_options(int argc, char** argv, Options& o) {
                                             "address:port to bind (multicast group: joined)")(
       "format", po::value(&o.format)->default_value(o.format), "auto | linsd | mavlink")(
       "tum", po::value(&o.tum), "write the poses as TUM (time x y z qx qy qz qw) to FILE")(
+      "report", po::value(&o.report),
+      "at the end write the counters (sequence range, gaps, latency) as JSON to FILE")(
       "quiet,q", po::bool_switch(&o.quiet), "do not print poses")(
       "count,n", po::value(&o.count)->default_value(0), "stop after N poses (0 = never)")(
       "duration", po::value(&o.duration)->default_value(0.0), "stop after S seconds (0 = never)")(
@@ -232,6 +258,7 @@ int main(int argc, char** argv) {
       if (opt.duration > 0 && now - start >= std::chrono::duration<double>(opt.duration)) break;
     }
     listener.report("final");
+    if (!opt.report.empty()) listener.write_report(opt.report);
     ::close(fd);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lins-listen: %s\n", e.what());

@@ -23,6 +23,7 @@ add_library(lins_sim STATIC
   simulator.cpp
   metadata.cpp
   file_sink.cpp
+  mti_emulator.cpp
   live_sink.cpp)
 target_link_libraries(lins_sim PUBLIC lins_options lins_common Eigen3::Eigen)
 # The drivers' own encoders write the packets; the io layer writes pcap and xlog files.

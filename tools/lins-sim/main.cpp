@@ -1,8 +1,14 @@
 // lins-sim --scene city|port|park|forest|parking --seconds S --seed N --out DIR
-//          [--lidar vlp16|rs16] [--imu-rate 100|200|400] [--return strongest|dual] [--live]
+//          [--lidar vlp16|rs16] [--imu-rate 100|200|400] [--return strongest|dual]
+//          [--live [--live-lidar-port P] [--live-aux-port P] [--live-speed F] [--live-lead S]
+//                  [--live-config FILE]]
 // Writes synthetic sensor data with ground truth (docs/simulator.md).
 #include <boost/program_options.hpp>
 #include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <memory>
+#include <string_view>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -87,6 +93,10 @@ SimOptions to_options(const po::variables_map& vm) {
   return o;
 }
 
+unsigned long long ull(std::uint64_t v) {
+  return v;
+}
+
 void print_summary(const SimOptions& o, const lins::sim::SimSummary& s, const std::string& out) {
   std::printf("lins-sim: %s, %.1f s, seed %llu -> %s\n",
               lins::sim::scene_kind_name(o.scene).c_str(), o.seconds,
@@ -105,6 +115,74 @@ void print_summary(const SimOptions& o, const lins::sim::SimSummary& s, const st
               s.wall_seconds, o.seconds / std::max(s.wall_seconds, 1e-9));
 }
 
+
+lins::TimeNs realtime_ns() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<lins::TimeNs>(ts.tv_sec) * lins::kNsPerSec + ts.tv_nsec;
+}
+
+/// --live [--out DIR]: plays the run on loopback UDP + a pseudo-terminal (and records what was
+/// sent). Returns the exit code.
+int run_live(const po::variables_map& vm, SimOptions options) {
+  const double lead = vm["live-lead"].as<double>();
+  if (!(lead >= 0.0 && lead <= 600.0)) throw std::invalid_argument("--live-lead in [0, 600] s");
+  if (vm["start-utc"].defaulted()) {  // real UTC, so the daemon's clocks see GPS-locked sensors
+    const lins::TimeNs now = realtime_ns();
+    options.start_time = (now / lins::kNsPerSec + 1) * lins::kNsPerSec + lins::from_seconds(lead);
+  }
+  std::unique_ptr<lins::sim::FileSink> record;
+  if (vm.count("out") != 0U) record = std::make_unique<lins::sim::FileSink>(vm["out"].as<std::string>());
+  lins::sim::LiveOptions live;
+  live.data_port = vm["live-lidar-port"].as<std::uint16_t>();
+  live.aux_port = vm["live-aux-port"].as<std::uint16_t>();
+  if (live.aux_port == 0) live.aux_port = options.lidar_spec().aux_port;
+  live.speed = vm["live-speed"].as<double>();
+  if (!(live.speed > 0.0 && live.speed <= 1000.0)) throw std::invalid_argument("--live-speed in (0, 1000]");
+  live.record = record.get();
+  lins::sim::LiveSink::install_stop_handlers();
+  lins::sim::LiveSink sink(live, options);
+  if (vm.count("live-config") != 0U) {
+    const std::string file = vm["live-config"].as<std::string>();
+    const std::string tmp = file + ".tmp";  // renamed: a reader never sees half a file
+    lins::sim::write_text_file(
+        tmp, lins::sim::make_live_config_yaml(options, live.data_port, live.aux_port, sink.pty_path()));
+    std::filesystem::rename(tmp, file);
+  }
+  std::printf("lins-sim: IMU pseudo-terminal %s, lidar UDP 127.0.0.1:%u (+%u), data from %.3f\n",
+              sink.pty_path().c_str(), static_cast<unsigned>(live.data_port),
+              static_cast<unsigned>(live.aux_port), lins::to_seconds(options.start_time));
+  std::fflush(stdout);
+  lins::sim::SimSummary summary;
+  bool interrupted = false;
+  try {
+    summary = lins::sim::run_simulation(options, sink);
+  } catch (const std::runtime_error& e) {
+    if (std::string_view(e.what()) != "interrupted") throw;
+    interrupted = true;
+  }
+  const lins::sim::LiveStats st = sink.finish();
+  std::printf(
+      "  live: %llu datagrams (%llu send errors), %llu IMU frames sent, %llu withheld in config "
+      "mode, %llu cut short; %llu events late > 1 ms (max %.3f ms); device: %llu commands, "
+      "%llu errors, %llu output configurations unlike the stream\n",
+      ull(st.datagrams_sent), ull(st.datagram_errors), ull(st.imu_frames_sent),
+      ull(st.imu_frames_withheld), ull(st.imu_frames_short), ull(st.late_events),
+      static_cast<double>(st.max_lateness) * 1e-6, ull(st.device.commands),
+      ull(st.device.errors_sent), ull(st.device.output_config_mismatches));
+  if (interrupted) {
+    std::printf("lins-sim: interrupted\n");
+    return 0;
+  }
+  const std::string out = record ? vm["out"].as<std::string>() : std::string("live");
+  if (record) {
+    record->close();
+    lins::sim::write_metadata(out, options, summary);
+  }
+  print_summary(options, summary, out);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -113,7 +191,8 @@ int main(int argc, char** argv) {
                                                  "city | port | park | forest | parking")(
       "seconds", po::value<double>()->required(), "duration, s")(
       "seed", po::value<std::uint64_t>()->default_value(1), "random seed")(
-      "out", po::value<std::string>(), "output directory (not needed with --live)")(
+      "out", po::value<std::string>(),
+      "output directory (with --live optional: records what was sent)")(
       "lidar", po::value<std::string>()->default_value("vlp16"), "vlp16 | rs16")(
       "imu-rate", po::value<double>()->default_value(400.0), "100 | 200 | 400 Hz")(
       "return", po::value<std::string>()->default_value("strongest"), "strongest | dual")(
@@ -138,8 +217,15 @@ int main(int argc, char** argv) {
                                                  "fault: IMU frames with a flipped byte")(
       "live", "play in real time: lidar to UDP on loopback, IMU into a pseudo-terminal")(
       "live-lidar-port", po::value<std::uint16_t>()->default_value(2368),
-      "--live: UDP port on 127.0.0.1 for data packets (aux packets go to their usual port offset)")(
-      "live-speed", po::value<double>()->default_value(1.0), "--live: playback speed factor");
+      "--live: UDP port on 127.0.0.1 for data packets")(
+      "live-aux-port", po::value<std::uint16_t>()->default_value(0),
+      "--live: UDP port for position / DIFOP packets (0 = the model's own, 8308 / 7788)")(
+      "live-speed", po::value<double>()->default_value(1.0), "--live: playback speed factor")(
+      "live-lead", po::value<double>()->default_value(2.0),
+      "--live: the data starts this many seconds after the next full second (time to start "
+      "linsd; the simulation runs ahead meanwhile), unless --start-utc is given")(
+      "live-config", po::value<std::string>(),
+      "--live: write a linsd configuration for this playback to FILE (before the data starts)");
   po::variables_map vm;
   SimOptions options;
   try {
@@ -158,17 +244,7 @@ int main(int argc, char** argv) {
   }
   options.command_line = recorded_command(argc, argv);
   try {
-    if (vm.count("live") != 0U) {
-      lins::sim::LiveSink sink(vm["live-lidar-port"].as<std::uint16_t>(),
-                               vm["live-speed"].as<double>(), options);
-      std::printf("lins-sim: IMU pseudo-terminal %s, lidar UDP 127.0.0.1:%u\n",
-                  sink.pty_path().c_str(),
-                  static_cast<unsigned>(vm["live-lidar-port"].as<std::uint16_t>()));
-      std::fflush(stdout);
-      const auto summary = lins::sim::run_simulation(options, sink);
-      print_summary(options, summary, "live");
-      return 0;
-    }
+    if (vm.count("live") != 0U) return run_live(vm, options);
     const std::string out = vm["out"].as<std::string>();
     lins::sim::FileSink sink(out);
     const auto summary = lins::sim::run_simulation(options, sink);

@@ -116,29 +116,38 @@ std::string ipv4_string(std::uint32_t ip) {
   return buf;
 }
 
-std::string make_config_yaml(const SimOptions& o) {
+namespace {
+
+/// What differs between the replay configuration and the live one.
+struct ConfigIo {
+  const char* header;
+  std::uint16_t data_port;
+  std::uint16_t aux_port;
+  std::string sensor_address;
+  std::string imu_device;
+  bool configure_device;
+};
+
+std::string config_yaml(const SimOptions& o, const ConfigIo& io) {
   const LidarSensorSpec spec = o.lidar_spec();
   const ImuNoiseModel n = o.imu_noise_model();
   const Eigen::Isometry3d ext = o.lidar_in_imu();
   const auto q = quat_xyzw(ext);
   const Eigen::Vector3d t = ext.translation();
-  std::string y =
-      "# linsd configuration written by lins-sim: the simulated sensors' true\n"
-      "# extrinsic and noise. Replay: linsd replay -c config.yaml --lidar lidar.pcap"
-      " --imu imu.xlog --out DIR\n";
+  std::string y = io.header;
   y += "lidar:\n  model: " + lidar_model_name(spec.model) + "\n";
-  y += "  port: " + std::to_string(spec.data_port) + "\n";
-  y += "  aux_port: " + std::to_string(spec.aux_port) + "\n";
-  y += "  sensor_address: \"" + ipv4_string(spec.sensor_ip) + "\"\n";
+  y += "  port: " + std::to_string(io.data_port) + "\n";
+  y += "  aux_port: " + std::to_string(io.aux_port) + "\n";
+  y += "  sensor_address: \"" + io.sensor_address + "\"\n";
   y += "  min_range: " + fmt(spec.min_range_m) + "\n";
   y += "  max_range: " + fmt(spec.max_range_m + 30.0) + "\n";
   if (spec.model == LidarModel::kRs16) {
     y += "  rs16_distance_resolution: " + fmt(spec.distance_unit_m) + "\n";
   }
-  y += "imu:\n  device: \"/dev/null\"\n";
+  y += "imu:\n  device: \"" + io.imu_device + "\"\n";
   y += "  baud: " + std::to_string(o.imu_baud()) + "\n";
   y += "  rate_hz: " + fmt(o.imu_rate_hz) + "\n";
-  y += "  configure_device: false\n";
+  y += std::string("  configure_device: ") + (io.configure_device ? "true" : "false") + "\n";
   y += "  noise:\n";
   y += "    accel_density: " + fmt(n.accel_density) + "\n";
   y += "    gyro_density: " + fmt(n.gyro_density) + "\n";
@@ -149,6 +158,30 @@ std::string make_config_yaml(const SimOptions& o) {
   y += "    quaternion: [" + fmt(q[0]) + ", " + fmt(q[1]) + ", " + fmt(q[2]) + ", " + fmt(q[3]) +
        "]\n";
   return y;
+}
+
+}  // namespace
+
+std::string make_config_yaml(const SimOptions& o) {
+  const LidarSensorSpec spec = o.lidar_spec();
+  return config_yaml(o, {"# linsd configuration written by lins-sim: the simulated sensors' true\n"
+                         "# extrinsic and noise. Replay: linsd replay -c config.yaml --lidar"
+                         " lidar.pcap --imu imu.xlog --out DIR\n",
+                         spec.data_port, spec.aux_port, ipv4_string(spec.sensor_ip), "/dev/null",
+                         false});
+}
+
+std::string make_live_config_yaml(const SimOptions& o, std::uint16_t data_port,
+                                  std::uint16_t aux_port, const std::string& imu_device) {
+  return config_yaml(o, {"# linsd configuration written by lins-sim --live: the simulated\n"
+                         "# sensors on loopback UDP and a pseudo-terminal. Run: linsd run -c FILE\n",
+                         data_port, aux_port, "127.0.0.1", imu_device, true});
+}
+
+void write_text_file(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write '" + path.string() + "'");
 }
 
 std::string make_meta_json(const SimOptions& o, const SimSummary& s) {
@@ -246,11 +279,7 @@ std::string make_meta_json(const SimOptions& o, const SimSummary& s) {
 void write_metadata(const std::filesystem::path& dir, const SimOptions& o, const SimSummary& s) {
   const std::pair<const char*, std::string> files[] = {{"config.yaml", make_config_yaml(o)},
                                                        {"meta.json", make_meta_json(o, s)}};
-  for (const auto& [name, text] : files) {
-    std::ofstream out(dir / name);
-    out << text;
-    if (!out) throw std::runtime_error("cannot write '" + (dir / name).string() + "'");
-  }
+  for (const auto& [name, text] : files) write_text_file(dir / name, text);
 }
 
 }  // namespace lins::sim

@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "lins/common/lidar_types.hpp"
+#include "lins/common/realtime_settings.hpp"
+#include "lins/estimator/estimator_config.hpp"
 
 // Aligned one-line doc comments: not reformatted.
 // clang-format off
@@ -90,6 +92,8 @@ struct Config {
   ExtrinsicConfig extrinsic;  ///< extrinsic.lidar_in_imu.*
   OutputConfig output;
   MappingConfig mapping;
+  EstimatorConfig estimator;  ///< estimator.* (lins/estimator/estimator_config.hpp)
+  RealtimeConfig realtime;    ///< realtime.* (include/lins/common/realtime_settings.hpp)
 
   bool operator==(const Config&) const = default;
 };

@@ -6,7 +6,9 @@
 //     lidar time) with set_replay_anchor();
 //  4. neither SampleTimeFine nor UtcTime: the receive time itself.
 // Device resets (SampleTimeFine jumping back, or the offset stepping) re-initialise the mapping
-// and are reported. Inputs are plain scalars; no dependency on the Xsens decoder.
+// and are reported. A step of the receive clock alone (SampleTimeFine running on) is absorbed by
+// re-anchoring the receive clock (receive_steps): the mapped times do not step. Inputs are plain
+// scalars; no dependency on the Xsens decoder.
 #pragma once
 
 #include <cstdint>
@@ -47,7 +49,9 @@ struct ImuClockStats {
   std::uint64_t untimed_samples = 0;   ///< nothing to time them with (returned nullopt)
   std::uint64_t wraps = 0;             ///< SampleTimeFine uint32 wraps
   std::uint64_t reordered = 0;         ///< SampleTimeFine slightly behind the latest
-  std::uint64_t resets = 0;            ///< device resets / clock steps
+  std::uint64_t resets = 0;            ///< device resets / device clock steps
+  std::uint64_t receive_steps = 0;     ///< receive (host) clock steps, absorbed
+  TimeNs receive_correction_ns = 0;    ///< added to receive times: minus the steps' sum
   std::uint64_t source_changes = 0;
   TimeNs offset_ns = 0;  ///< latest receive - device estimate
   double drift = 0.0;    ///< latest drift estimate (1e-6 = 1 ppm)

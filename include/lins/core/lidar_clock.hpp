@@ -5,7 +5,9 @@
 // counting: a reordered packet never shifts anything by an hour). RoboSense stamps are full
 // UTC and pass through. Either way the sensor-minus-receive offset is tracked; when it exceeds
 // `max_offset` (sensor not GPS locked, or a wrong host clock) the clock reports "unlocked" and
-// maps the sensor's time onto the receive clock (sensor spacing kept, offset tracked).
+// maps the sensor's time onto the receive clock (sensor spacing kept, offset tracked). A step of
+// the receive clock (sensor stamps running on across it) is absorbed: the receive clock is
+// re-anchored, counted in receive_steps, and the resolved times do not step.
 #pragma once
 
 #include <cstdint>
@@ -30,7 +32,9 @@ struct LidarClockStats {
   std::uint64_t reordered = 0;         ///< resolved time earlier than the latest one
   std::uint64_t unlocked_packets = 0;  ///< packets resolved while not locked
   std::uint64_t lock_changes = 0;      ///< locked <-> unlocked transitions (first packet excluded)
-  std::uint64_t clock_steps = 0;       ///< offset steps (GPS lock gained/lost, host clock stepped)
+  std::uint64_t clock_steps = 0;       ///< sensor clock steps (GPS lock gained/lost)
+  std::uint64_t receive_steps = 0;     ///< receive (host) clock steps, absorbed
+  TimeNs receive_correction_ns = 0;    ///< added to receive times: minus the steps' sum
   std::uint64_t invalid_stamps = 0;    ///< us_past_hour >= 3600 s
   TimeNs offset_ns = 0;                ///< latest receive - sensor estimate
 };

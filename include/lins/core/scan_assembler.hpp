@@ -2,11 +2,13 @@
 // at construction; process() never allocates. Revolutions are cut at `lidar.cut_azimuth_deg`
 // at point level (a packet that crosses the cut is split between the two scans); any rpm works
 // (no fixed packet count). Lost packets are counted from time gaps against the measured packet
-// period (initially the packet's duration); a packet older than the current scan is late and
-// dropped, an out-of-order packet inside it is merged; a packet more than max_scan_duration older
-// than the latest is a clock step (the scan in progress is completed and assembly restarts). When
-// every buffer is in use the whole next scan is dropped and counted (docs/time.md, "Scan
-// assembly").
+// period (initially the packet's duration). Reordering: a scan that has just been cut stays open
+// for kReorderWindow more packets, so a packet that arrives a little out of order around the cut
+// still reaches the revolution it belongs to; an out-of-order packet inside the current scan is
+// merged; one older than both open scans is late and dropped. A packet more than
+// max_scan_duration older than the latest is a clock step (the open scans are completed and
+// assembly restarts). When every buffer is in use the whole next scan is dropped and counted
+// (docs/time.md, "Scan assembly").
 #pragma once
 
 #include <cstddef>
@@ -29,8 +31,9 @@ struct ScanAssemblerCounters {
   std::uint64_t missing_packets = 0;    ///< estimated lost packets (time gaps)
   std::uint64_t dropped_scans = 0;      ///< scans lost because no buffer was free
   std::uint64_t overflowed_points = 0;  ///< points that did not fit a buffer
-  std::uint64_t late_packets = 0;       ///< older than the current scan: dropped
-  std::uint64_t reordered_packets = 0;  ///< out of order but merged into the current scan
+  std::uint64_t late_packets = 0;       ///< older than every open scan: dropped
+  std::uint64_t late_points = 0;        ///< previous revolution's points after its window: dropped
+  std::uint64_t reordered_packets = 0;  ///< out of order but merged into the scan it belongs to
   std::uint64_t forced_cuts = 0;        ///< scans ended by max_scan_duration (no cut crossing)
   std::uint64_t time_steps = 0;         ///< packet time went back by more than max_scan_duration
   std::uint64_t duplicate_packets = 0;  ///< same time as the previous packet: dropped
@@ -38,6 +41,10 @@ struct ScanAssemblerCounters {
 
 class ScanAssembler {
  public:
+  /// Packets after a cut during which the cut scan still accepts out-of-order packets (VLP-16 at
+  /// 600 rpm: 4 x 1.33 ms of extra scan latency; a swap of neighbours needs 1).
+  static constexpr std::uint64_t kReorderWindow = 4;
+
   ScanAssembler(const LidarConfig& config, const LidarGeometry& geometry);
 
   /// Adds one packet (points' time_ns relative to `packet_time`). Returns a completed scan, if
@@ -45,7 +52,7 @@ class ScanAssembler {
   std::optional<ScanHandle> process(const PacketPoints& packet, TimeNs packet_time);
   /// Returns a completed scan not yet handed out.
   std::optional<ScanHandle> poll();
-  /// Ends the scan in progress (end of stream) and returns it (or an earlier ready one).
+  /// Ends the open scans (end of stream) and returns the oldest ready one; poll() for the rest.
   std::optional<ScanHandle> flush();
   /// Returns a buffer to the pool; false if it was not handed out.
   bool release(std::uint16_t pool_index);
@@ -73,6 +80,10 @@ class ScanAssembler {
   };
 
   void account_gap(const PacketPoints& packet, TimeNs packet_time);
+  /// A reordered packet filled a gap counted earlier: un-count it in `first`, else `second`.
+  void uncount_missing(Building& first, Building& second);
+  /// Ends the held (just cut) scan once its reorder window is over; returns a ready scan.
+  std::optional<ScanHandle> finish_packet();
   void open_scan(Building& b, TimeNs anchor, TimeNs packet_time);
   void append(Building& b, const LidarPoint& p, TimeNs abs_time);
   void complete(Building& b);
@@ -87,6 +98,8 @@ class ScanAssembler {
   std::size_t ready_head_ = 0;
   std::size_t ready_count_ = 0;
   Building current_;
+  Building held_;                  ///< the scan cut last, open for its reorder window
+  std::uint64_t held_until_ = 0;  ///< counters_.packets at which held_ is completed
   std::uint64_t sequence_ = 0;
   bool have_last_ = false;
   TimeNs last_packet_time_ = 0;

@@ -1,9 +1,12 @@
 // Tuning of the LIO module (feature extraction + robocentric iterated ESKF). An aggregate with
-// defaults; the config loader maps it to `estimator.*` keys (names in the comments).
+// defaults; the run configuration's `estimator.*` keys (names in the comments, schema in
+// src/core/config_keys.cpp) map onto it through params_from_config().
 #pragma once
 
 #include <array>
 #include <cstdint>
+
+#include "lins/estimator/estimator_config.hpp"
 
 namespace lins::estimator {
 
@@ -35,6 +38,8 @@ struct FeatureParams {
   float occlusion_gap = 0.3F;    ///< estimator.features.occlusion_gap, m
   float parallel_ratio = 0.02F;  ///< estimator.features.parallel_ratio: beam-parallel rejection
   float less_flat_voxel = 0.2F;  ///< estimator.features.less_flat_voxel, m
+
+  bool operator==(const FeatureParams&) const = default;
 };
 
 /// The iterated ESKF.
@@ -49,6 +54,9 @@ struct FilterParams {
   float max_neighbor_distance = 1.0F;  ///< estimator.filter.max_neighbor_distance, m
   double plane_tolerance = 0.05;       ///< estimator.filter.plane_tolerance, m (planarity check)
   double edge_tolerance = 0.05;        ///< estimator.filter.edge_tolerance, m (line check)
+  double research_distance =
+      0.05;  ///< estimator.filter.research_distance, m: a feature moved more than this between
+             ///< iterations is matched again (0 = search at every iteration)
   std::uint32_t min_correspondences = 30;  ///< estimator.filter.min_correspondences
   double degeneracy_min_eigen =
       400.0;                 ///< estimator.filter.degeneracy_min_eigen (information eigenvalue)
@@ -66,6 +74,13 @@ struct FilterParams {
   double max_step_translation = 5.0;  ///< estimator.filter.max_step_translation, m per scan
   double max_rms_residual = 0.5;      ///< estimator.filter.max_rms_residual, m
   double max_covariance = 1e4;        ///< estimator.filter.max_covariance (any diagonal entry)
+  /// Lidar / IMU consistency: the NIS of the update (UpdateReport::nis) per degree of freedom,
+  /// averaged over the last consistency_window scans, above max_mean_nis = inconsistent (a
+  /// wrong extrinsic, a miscalibrated IMU): those scans are reported degraded.
+  std::uint32_t consistency_window = 20;  ///< estimator.filter.consistency_window, scans
+  double max_mean_nis = 5.0;              ///< estimator.filter.max_mean_nis
+
+  bool operator==(const FilterParams&) const = default;
 };
 
 /// Start-up from IMU data (Sect. III-C.5).
@@ -76,6 +91,8 @@ struct InitParams {
   double stationary_accel_std = 0.05;  ///< estimator.init.stationary_accel_std, m/s^2
   std::array<double, 3> accel_bias{0.0, 0.0,
                                    0.0};  ///< estimator.init.accel_bias (off-line calibration)
+
+  bool operator==(const InitParams&) const = default;
 };
 
 struct EstimatorParams {
@@ -86,6 +103,11 @@ struct EstimatorParams {
       80'000;                       ///< estimator.max_scan_points: points per scan the buffers hold
   std::uint32_t imu_buffer = 4096;  ///< estimator.imu_buffer: IMU samples kept between scans
   double max_imu_gap_s = 0.05;      ///< estimator.max_imu_gap_s: larger gaps are counted
+
+  bool operator==(const EstimatorParams&) const = default;
 };
+
+/// The estimator.* section of the run configuration as parameters (floats narrowed).
+[[nodiscard]] EstimatorParams params_from_config(const EstimatorConfig& c);
 
 }  // namespace lins::estimator

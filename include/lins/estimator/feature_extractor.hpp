@@ -41,22 +41,25 @@ class FeatureExtractor {
   [[nodiscard]] std::size_t max_planes() const noexcept;
 
  private:
+  // Cell labels. Every non-negative value is a segment (or kUnlabelled); the guard cells
+  // around the image are never kUnlabelled, so the BFS needs no bounds tests.
   static constexpr std::int32_t kUnlabelled = 0;
-  static constexpr std::int32_t kNoSegment = -1;  ///< empty cell or ground
+  static constexpr std::int32_t kNoSegment = -1;  ///< empty cell (and the guard rows)
+  static constexpr std::int32_t kGround = -2;
+  static constexpr std::int32_t kWrap = -3;  ///< guard columns: the neighbour is across the seam
   static constexpr std::int32_t kOutlier = 0x7FFFFFFF;
+  /// BFS queue entries: padded cell index | ring << kRingShift.
+  static constexpr std::uint32_t kRingShift = 27;
+  static constexpr std::uint32_t kCellMask = (1U << kRingShift) - 1;
 
-  struct SegPoint {
-    float range;
-    std::int32_t point;  ///< index into the scan
-    std::uint16_t col;
-    std::uint8_t ring;
-    std::uint8_t ground;
-  };
-
+  /// Index of image cell (ring, col) in the padded arrays.
+  [[nodiscard]] std::size_t cell_of(std::uint32_t ring, std::uint32_t col) const noexcept {
+    return static_cast<std::size_t>(ring + 1) * stride_ + col + 1;
+  }
   void project(std::span<const LidarPoint> points);
   void mark_ground(std::span<const LidarPoint> points);
   void segment();
-  void grow_cluster(std::int32_t seed, std::int32_t label);
+  void grow_cluster(std::uint32_t seed_cell, std::uint32_t seed_ring, std::int32_t label);
   void build_segmented_cloud();
   void compute_curvature();
   void reject_unreliable();
@@ -70,33 +73,38 @@ class FeatureExtractor {
   std::size_t max_points_ = 0;  ///< points of a scan beyond this are ignored
   std::uint32_t rows_ = 0;
   std::uint32_t cols_ = 0;
+  std::uint32_t stride_ = 0;  ///< cols + 2 (guard column on each side)
   std::uint32_t ground_rings_ = 0;
   float max_ground_slope_rad_ = 0.F;
   float tan_ground_slope_ = 0.F;
   float mount_rad_ = 0.F;
   // Segmentation thresholds: pair connected if (d1 - d2 cos a) < d2 sin a cot(theta).
   float h_cos_ = 0.F, h_sin_cot_ = 0.F;
-  std::vector<float> v_cos_, v_sin_cot_;  ///< per ring pair (i, i+1)
+  /// [r]: ring pair (r - 1, r); [0] and [rings] are never used (guard rows).
+  std::vector<float> v_cos_, v_sin_cot_;
+  std::vector<std::uint8_t> ground_kept_;  ///< per column: ground kept in the segmented cloud
 
-  // Range image, row-major (ring * cols + col).
+  // Range image with a guard row above and below and a guard column on each side: cell
+  // (r, c) is at cell_of(r, c). range_ / index_ are valid where label_ is not kNoSegment.
   std::vector<float> range_;
   std::vector<std::int32_t> index_;
   std::vector<std::int32_t> label_;
-  std::vector<std::uint8_t> ground_;
-  std::vector<std::int32_t> queue_;
-  std::vector<std::uint8_t> ring_hit_;
+  std::vector<std::uint32_t> queue_;
 
-  // Segmented cloud and per-point feature bookkeeping.
-  std::vector<SegPoint> seg_;
+  // Segmented cloud (structure of arrays, ring by ring) and per-point feature bookkeeping.
   std::size_t seg_size_ = 0;
+  std::vector<float> seg_range_;
+  std::vector<std::int32_t> seg_point_;  ///< index into the scan
+  std::vector<std::uint16_t> seg_col_;
+  std::vector<std::uint8_t> seg_ground_;
   std::vector<std::int32_t> ring_start_, ring_end_;
   std::vector<float> curvature_;
   std::vector<std::uint8_t> picked_;
   std::vector<std::int8_t> kind_;  ///< 2 sharp, 1 less sharp, -1 flat, 0 other
   std::vector<std::uint64_t> sort_keys_;
+  std::vector<std::int32_t> less_flat_;  ///< one ring's less-flat candidates (scan indices)
+  std::size_t less_flat_size_ = 0;
 
-  FixedVector<FeaturePoint> less_flat_candidates_;
-  VoxelDownsampler downsampler_;
   FeatureStats stats_;
 };
 

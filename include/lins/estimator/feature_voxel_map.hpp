@@ -53,8 +53,9 @@ class FeatureVoxelMap {
   std::vector<FeaturePoint> sorted_;
   std::vector<std::uint32_t> bucket_of_;
   std::vector<std::uint32_t> start_;  ///< table + 1 prefix sums
-  std::uint32_t mask_ = 0;
+  std::uint32_t mask_ = 0;  ///< of the table in use (sized by the last build's point count)
   std::size_t size_ = 0;
+  std::size_t rings_ = 0;  ///< 1 + the highest ring among the points (ring-best arrays in use)
   float inv_voxel_ = 1.F;
 };
 

@@ -13,6 +13,7 @@
 #include "lins/common/lidar_types.hpp"
 #include "lins/common/scan.hpp"
 #include "lins/core/config.hpp"
+#include "lins/estimator/consistency_monitor.hpp"
 #include "lins/estimator/deskew.hpp"
 #include "lins/estimator/estimator_params.hpp"
 #include "lins/estimator/feature_extractor.hpp"
@@ -31,7 +32,8 @@ struct EstimatorCounters {
   std::uint64_t imu_overflow = 0;      ///< dropped: ring full (no scans for too long)
   std::uint64_t imu_gaps = 0;          ///< intervals longer than max_imu_gap_s
   std::uint64_t imu_missing_end = 0;   ///< scans whose end was past the last IMU sample (held)
-  std::uint64_t degenerate_scans = 0;
+  std::uint64_t degenerate_scans = 0;  ///< includes the inconsistent ones
+  std::uint64_t inconsistent_scans = 0;  ///< lidar and IMU disagree over the window (degraded)
   std::uint64_t insufficient_scans = 0;  ///< too few correspondences: IMU only
   std::uint64_t resets = 0;
   std::uint64_t rejected_scans = 0;  ///< time order violations
@@ -45,8 +47,8 @@ class LidarInertialOdometry {
  public:
   LidarInertialOdometry(const ExtrinsicConfig& extrinsic, const ImuNoise& noise,
                         const LidarGeometry& geometry, const EstimatorParams& params = {});
-  LidarInertialOdometry(const Config& config, const LidarGeometry& geometry,
-                        const EstimatorParams& params = {});
+  /// From the run configuration: extrinsic, IMU noise and the estimator.* keys.
+  LidarInertialOdometry(const Config& config, const LidarGeometry& geometry);
 
   void process_imu(const ImuSample& sample);
   OdometryResult process_scan(const Scan& scan);
@@ -77,6 +79,7 @@ class LidarInertialOdometry {
   FeatureSet deskewed_;  ///< current scan, in the lidar frame at its end
   FeatureVoxelMap prev_edges_;
   FeatureVoxelMap prev_planes_;
+  ConsistencyMonitor consistency_;
   EstimatorCounters counters_;
 
   bool initialized_ = false;

@@ -73,10 +73,16 @@ struct OdometryResult {
   std::uint32_t iterations = 0;
   bool converged = false;
   double rms_residual = 0.0;
+  /// Lidar / IMU consistency: this scan's update NIS, the windowed mean NIS per degree of
+  /// freedom, and whether that mean is beyond estimator.filter.max_mean_nis (status degraded).
+  double nis = 0.0;
+  double mean_nis = 0.0;
+  bool inconsistent = false;
   FeatureCounts features;
   StageTimings timings;
   DegeneracyInfo degeneracy;
-  /// This scan's features deskewed into the lidar frame at `time` (for the mapping stage).
+  /// This scan's features deskewed into the lidar frame at `time` (for the mapping stage):
+  /// less_sharp / less_flat with the updated motion, sharp / flat with the IMU prior.
   /// Points to estimator storage: valid until the next process_scan().
   const FeatureSet* deskewed = nullptr;
 };

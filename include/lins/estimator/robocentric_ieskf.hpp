@@ -29,6 +29,10 @@ struct UpdateReport {
   std::array<double, 6> eigenvalues{};  ///< of the lidar information block [p, theta], ascending
   std::uint8_t degenerate_directions = 0;
   Vec6 weakest_direction = Vec6::Zero();
+  /// Consistency of the lidar solution with the IMU prior (see RobocentricIeskf::innovation):
+  /// the squared Mahalanobis distance and its degrees of freedom (the non-degenerate ones).
+  double nis = 0.0;
+  std::uint8_t nis_dof = 0;
 };
 
 /// The relative motion x_{b_{k+1}}^{b_k} handed to state composition (Eq. (20)).
@@ -61,6 +65,14 @@ class RobocentricIeskf {
   [[nodiscard]] const LidarExtrinsic& extrinsic() const noexcept { return extrinsic_; }
 
  private:
+  /// A correspondence of Eq. (13) for one feature, found with the feature at `at` (in l_k).
+  /// Edge: the line through a and b; plane: unit normal `b` through the point `a`.
+  struct Match {
+    Vec3 at = Vec3::Zero();
+    Vec3 a = Vec3::Zero();
+    Vec3 b = Vec3::Zero();
+    bool ok = false;
+  };
   struct Accumulated {
     Mat6 s = Mat6::Zero();  ///< sum w/sigma^2 h^T h
     Vec6 b = Vec6::Zero();  ///< sum w/sigma^2 h^T r
@@ -69,11 +81,19 @@ class RobocentricIeskf {
     std::uint32_t edges = 0;
     std::uint32_t planes = 0;
   };
+  /// One Gauss-Newton linearisation at x_j = x^- boxplus e. With `search` false a feature keeps
+  /// its previous correspondence unless it moved more than research_distance since.
   void accumulate(const LocalState& xj, const ErrorVec& e, const FeatureVoxelMap& prev_edges,
-                  const FeatureVoxelMap& prev_planes, Accumulated& acc) const;
+                  const FeatureVoxelMap& prev_planes, bool search, Accumulated& acc);
+  [[nodiscard]] bool needs_search(const Vec3& x, const Match& m, bool search) const;
   void add_constraint(const Vec3& q_b, const Vec3& n_l, double r, const Mat3& rot, const Mat3& jr,
                       Accumulated& acc) const;
-  void remap_degenerate(Accumulated& acc, UpdateReport& report) const;
+  /// Returns the eigen-decomposition's kept directions (columns of v with lambda >= limit).
+  void remap_degenerate(Accumulated& acc, UpdateReport& report, Mat6& v, Vec6& lambda) const;
+  /// The squared Mahalanobis distance between the lidar-only pose solution and the prior.
+  static void innovation(const Accumulated& acc, const Vec6& e_pose, const Mat6& p_pose,
+                         const Mat6& v, const Vec6& lambda, double min_eigen,
+                         UpdateReport& report);
 
   FilterParams params_;
   ImuNoiseDensity noise_;
@@ -82,6 +102,8 @@ class RobocentricIeskf {
   StateCov p_ = StateCov::Zero();
   std::vector<Vec3> edge_b_;  ///< current features in the IMU frame, q_b = R_l^b p + p_l^b
   std::vector<Vec3> plane_b_;
+  std::vector<Match> edge_match_;
+  std::vector<Match> plane_match_;
   std::size_t n_edges_ = 0;
   std::size_t n_planes_ = 0;
 };

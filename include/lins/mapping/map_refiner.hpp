@@ -20,19 +20,19 @@ namespace lins::mapping {
 struct MapRefinerParams {
   VoxelMapParams edge_map{1.0F, 0.3F, 60'000};
   VoxelMapParams plane_map{1.0F, 0.3F, 150'000};
-  ScanToMapParams matcher{};
+  ScanToMapParams matcher{.keep_tilt = true};  ///< roll, pitch come from the filter (gravity)
   LoopClosureParams loop{};
   std::uint32_t keyframe_capacity =
       3000;  ///< keyframes kept (oldest overwritten); map.pcd holds them
   std::uint32_t keyframe_max_edges = 150;
   std::uint32_t keyframe_max_planes = 800;
-  std::uint32_t rebuild_keyframes = 60;
-  std::uint32_t max_match_edges = 400;     ///< features used for matching (evenly strided); all
-  std::uint32_t max_match_planes = 1500;   ///< features still go into the map at keyframes  ///< recent keyframes re-inserted after a loop correction
-  float local_radius = 80.0F;            ///< m: local map voxels beyond this are evicted
-  double keyframe_distance = 1.0;        ///< m travelled before features are added again
-  double keyframe_angle = 0.15;          ///< rad turned before features are added again
-  std::uint32_t evict_every = 10;        ///< scans between eviction passes
+  std::uint32_t rebuild_keyframes = 60;   ///< recent keyframes re-inserted after a loop correction
+  std::uint32_t max_match_edges = 400;    ///< features used for matching (evenly strided); all
+  std::uint32_t max_match_planes = 1500;  ///< features still go into the map at keyframes
+  float local_radius = 80.0F;             ///< m: local map voxels beyond this are evicted
+  double keyframe_distance = 1.0;         ///< m travelled before features are added again
+  double keyframe_angle = 0.15;           ///< rad turned before features are added again
+  std::uint32_t evict_every = 10;         ///< scans between eviction passes
 };
 
 struct MappingInput {
@@ -82,7 +82,7 @@ class MapRefiner {
   ScanToMapMatcher matcher_;
   VoxelMap edges_;
   VoxelMap planes_;
-  std::vector<Eigen::Vector3f> match_edges_;   ///< strided subsets for the matcher (preallocated)
+  std::vector<Eigen::Vector3f> match_edges_;  ///< strided subsets for the matcher (preallocated)
   std::vector<Eigen::Vector3f> match_planes_;
   KeyframeStore store_;
   LoopCloser loops_;

@@ -7,21 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "lins/common/realtime_settings.hpp"
+
 namespace lins::pipeline {
 
-struct ThreadRealtime {
-  int cpu = -1;      ///< pin to this CPU; -1 = no pinning
-  int priority = 0;  ///< SCHED_FIFO priority 1..99; 0 = normal scheduling
-};
-
-struct RealtimeConfig {
-  bool mlockall = false;
-  ThreadRealtime lidar_rx;
-  ThreadRealtime imu_rx;
-  ThreadRealtime estimator;
-  ThreadRealtime mapping;
-  ThreadRealtime output;
-};
+using lins::RealtimeConfig;  // the settings (include/lins/common/realtime_settings.hpp)
+using lins::ThreadRealtime;
 
 /// Outcome of applying a setting: empty when fine, else a warning text for the log.
 struct RealtimeResult {
@@ -36,5 +27,10 @@ void apply_memory_lock(bool lock, RealtimeResult& out);
 /// Parses "name=cpu[:prio],..." (names: lidar_rx imu_rx estimator mapping output), the
 /// command-line form of the settings; throws std::invalid_argument.
 void parse_thread_settings(const std::string& text, RealtimeConfig& config);
+
+/// The effective settings: the config file's `realtime.*`, with every thread setting and
+/// mlockall given on the command line (`--threads`, `--mlockall`; non-default) winning.
+[[nodiscard]] RealtimeConfig merge_realtime(const RealtimeConfig& file,
+                                            const RealtimeConfig& command_line);
 
 }  // namespace lins::pipeline
