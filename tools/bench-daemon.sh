@@ -4,7 +4,8 @@
 #               drive: wall time and speed relative to real time (target >= 10x), median of 3.
 #   latency     IMU frame complete at the serial-log source -> pose datagram handed to the
 #               socket, over a 5-minute replay at real-time speed (--speed realtime --publish):
-#               p50 / p99 from stats.json (target p99 <= 200 us).
+#               p50 / p99 from stats.json (target p99 <= 200 us). With LINS_BENCH_FIFO=1 the
+#               threads run SCHED_FIFO (realtime.*.priority, as the systemd unit permits).
 # usage: bash tools/bench-daemon.sh [throughput|latency|all] [latency seconds, default 300]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -48,8 +49,14 @@ PY
 fi
 if [ "$what" = latency ] || [ "$what" = all ]; then
   d=$(sim city "$latency_s" 2)
+  fifo=()
+  if [ "${LINS_BENCH_FIFO:-0}" = "1" ]; then
+    fifo=(--set realtime.imu_rx.priority=80 --set realtime.lidar_rx.priority=75
+          --set realtime.output.priority=70 --set realtime.estimator.priority=60
+          --set realtime.mapping.priority=50)
+  fi
   "$b/src/app/linsd" replay -c "$d/config.yaml" --lidar "$d/lidar.pcap" --imu "$d/imu.xlog" \
-    --out "$work/realtime" --speed realtime --publish --log-level warn
+    --out "$work/realtime" --speed realtime --publish --log-level warn "${fifo[@]}"
   s="$work/realtime/stats.json"
   p50=$(json "$s" stage_timing_ms.imu_to_datagram.median)
   p99=$(json "$s" stage_timing_ms.imu_to_datagram.p99)
