@@ -77,3 +77,56 @@ endif()
 if(EXISTS "${PROJECT_SOURCE_DIR}/systemd/CMakeLists.txt")
   add_subdirectory(systemd)
 endif()
+
+# Precompiled headers (GCC only): the standard-library, Eigen and gtest headers that almost every
+# file includes are parsed once per build instead of once per file (src/precompiled/). Every
+# target reuses one of two PCHs, so they must share its language flags; where GCC finds a PCH
+# unusable for a file (other code-generation options) it silently parses the headers instead.
+option(LINS_PCH "Precompiled standard-library/Eigen/gtest headers (GCC builds)" ON)
+if(LINS_PCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  function(lins_collect_targets dir out)
+    get_property(found DIRECTORY "${dir}" PROPERTY BUILDSYSTEM_TARGETS)
+    get_property(subdirs DIRECTORY "${dir}" PROPERTY SUBDIRECTORIES)
+    foreach(sub ${subdirs})
+      lins_collect_targets("${sub}" sub_found)
+      list(APPEND found ${sub_found})
+    endforeach()
+    set(${out} ${found} PARENT_SCOPE)
+  endfunction()
+  lins_collect_targets("${PROJECT_SOURCE_DIR}" lins_all_targets)
+
+  add_library(lins_pch STATIC EXCLUDE_FROM_ALL src/precompiled/precompiled_anchor.cpp)
+  target_link_libraries(lins_pch PRIVATE lins_options Eigen3::Eigen)
+  target_precompile_headers(lins_pch PRIVATE src/precompiled/precompiled.hpp)
+  if(LINS_BUILD_TESTS)
+    find_package(GTest REQUIRED)  # its imported targets are local to tests/; import them here too
+    add_library(lins_pch_tests STATIC EXCLUDE_FROM_ALL src/precompiled/precompiled_tests_anchor.cpp)
+    target_link_libraries(lins_pch_tests PRIVATE lins_options Eigen3::Eigen GTest::gtest)
+    target_precompile_headers(lins_pch_tests PRIVATE src/precompiled/precompiled_tests.hpp)
+  endif()
+
+  # GCC 12's -Warray-bounds, -Wstringop-overflow and -Wrestrict false positives in std::string
+  # concatenation (GCC PRs 105329, 105651; fixed in 13) are normally hidden because they point
+  # into libstdc++; through a PCH they are not. Builds without the PCH keep those warnings.
+  if(CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    set(lins_pch_flags -Wno-array-bounds -Wno-stringop-overflow -Wno-restrict)
+  endif()
+  foreach(t ${lins_all_targets})
+    get_target_property(type ${t} TYPE)
+    if(NOT type MATCHES "^(EXECUTABLE|STATIC_LIBRARY|OBJECT_LIBRARY|SHARED_LIBRARY)$")
+      continue()
+    endif()
+    get_target_property(sources ${t} SOURCES)
+    list(FILTER sources INCLUDE REGEX "\\.cpp$")
+    if(NOT sources)
+      continue()
+    endif()
+    get_target_property(libs ${t} LINK_LIBRARIES)
+    if(TARGET lins_pch_tests AND "GTest::gtest" IN_LIST libs)
+      target_precompile_headers(${t} REUSE_FROM lins_pch_tests)
+    else()
+      target_precompile_headers(${t} REUSE_FROM lins_pch)
+    endif()
+    target_compile_options(${t} PRIVATE ${lins_pch_flags})
+  endforeach()
+endif()

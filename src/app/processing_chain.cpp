@@ -136,8 +136,20 @@ pipeline::PoseSample OutputStage::process_imu(const ImuSample& s, TimeNs now) {
   const fusion::PublishedPose p = predictor_.process_imu(s);
   if (poses_ != nullptr) poses_->write(p.time, p.p, p.q);
   const pipeline::PoseSample sample = to_pose_sample(p);
+  count_status(p.status);
   if (publisher_ != nullptr && publisher_->publish(sample, now)) ++published_;
   return sample;
+}
+
+void OutputStage::count_status(PoseStatus s) noexcept {
+  const auto i = static_cast<std::size_t>(s);
+  if (i < status_.poses.size()) ++status_.poses[i];
+  if (s == PoseStatus::kImuOnly) {
+    imu_only_ = true;
+  } else if (imu_only_ && (s == PoseStatus::kTracking || s == PoseStatus::kDegraded)) {
+    imu_only_ = false;  // back to lidar tracking, possibly through a reset
+    ++status_.imu_only_recoveries;
+  }
 }
 
 void OutputStage::process_estimate(const EstimateUpdate& u) {

@@ -9,6 +9,8 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <fstream>
 #include <memory>
@@ -140,6 +142,15 @@ class EstimationChain {
 /// Converts the predictor's output to the published message type.
 [[nodiscard]] pipeline::PoseSample to_pose_sample(const fusion::PublishedPose& p);
 
+/// How many published poses carried each status, and how often IMU-only ended in tracking.
+struct PoseStatusCounts {
+  std::array<std::uint64_t, 5> poses{};      ///< indexed by PoseStatus
+  std::uint64_t imu_only_recoveries = 0;  ///< kImuOnly spells that ended in kTracking/kDegraded
+  [[nodiscard]] std::uint64_t of(PoseStatus s) const noexcept {
+    return poses[static_cast<std::size_t>(s)];
+  }
+};
+
 class OutputStage {
  public:
   /// `publisher` and `poses` are optional (nullptr) and not owned.
@@ -152,12 +163,17 @@ class OutputStage {
   [[nodiscard]] std::uint64_t estimates_too_old() const noexcept {
     return predictor_.estimates_too_old();
   }
+  [[nodiscard]] const PoseStatusCounts& status_counts() const noexcept { return status_; }
 
  private:
+  void count_status(PoseStatus s) noexcept;
+
   fusion::ImuRatePredictor predictor_;
   pipeline::PosePublisher* publisher_;
   TumWriter* poses_;
   std::uint64_t published_ = 0;
+  PoseStatusCounts status_;
+  bool imu_only_ = false;
 };
 
 }  // namespace lins::app

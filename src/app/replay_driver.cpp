@@ -110,8 +110,7 @@ class DeterministicReplay {
     RunStats& s = out_.stats;
     add_frontend_counters(s, lidar_fe_, imu_fe_);
     add_chain_counters(s, chain_);
-    s.set_counter("output.published", output_.published());
-    s.set_counter("output.estimates_too_old", output_.estimates_too_old());
+    add_output_counters(s, output_);
     s.set_counter("pcap.filtered", lidar_.source().stats().filtered);
     s.set_counter("pcap.truncated", lidar_.source().stats().truncated);
     chain_.mapper().save_map(out_.dir / "map.pcd");

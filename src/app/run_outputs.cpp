@@ -35,6 +35,18 @@ void ReplayOutputs::finish() {
   js << stats.to_json();
 }
 
+void add_output_counters(RunStats& s, const OutputStage& output) {
+  s.set_counter("output.published", output.published());
+  s.set_counter("output.estimates_too_old", output.estimates_too_old());
+  const PoseStatusCounts& c = output.status_counts();
+  s.set_counter("poses.initializing", c.of(PoseStatus::kInitializing));
+  s.set_counter("poses.tracking", c.of(PoseStatus::kTracking));
+  s.set_counter("poses.degraded", c.of(PoseStatus::kDegraded));
+  s.set_counter("poses.imu_only", c.of(PoseStatus::kImuOnly));
+  s.set_counter("poses.reset", c.of(PoseStatus::kReset));
+  s.set_counter("poses.imu_only_recoveries", c.imu_only_recoveries);
+}
+
 void add_frontend_counters(RunStats& s, const LidarFrontEnd& lidar, const ImuFrontEnd& imu) {
   const auto& l = lidar.stats();
   s.set_counter("lidar.datagrams", l.datagrams);

@@ -31,5 +31,9 @@ struct ReplayOutputs {
 
 void add_frontend_counters(RunStats& s, const LidarFrontEnd& lidar, const ImuFrontEnd& imu);
 void add_chain_counters(RunStats& s, const EstimationChain& chain);
+/// output.published, output.estimates_too_old and the published poses per status
+/// (poses.tracking, poses.degraded, poses.imu_only, poses.initializing, poses.reset,
+/// poses.imu_only_recoveries).
+void add_output_counters(RunStats& s, const OutputStage& output);
 
 }  // namespace lins::app

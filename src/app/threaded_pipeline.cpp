@@ -223,6 +223,20 @@ class Pipeline {
     }
     if (job && (!o || to_mapping_.push(*job) != PushResult::kPushed)) (void)free_jobs_.push(*job);
     if (opt_.on_scan_processed) opt_.on_scan_processed(est_stats_.scans());
+    if (est_stats_.scans() % kDepthReportScans == 0) report_depths();
+  }
+
+  /// Every kDepthReportScans scans: the most elements each ring held in that window, so a long
+  /// run shows whether any queue grows (docs/reliability.md, "Long runs").
+  void report_depths() {
+    spdlog::info(
+        "ring depth max over the last {} scans: scans {}/{} estimator_imu {}/{} output_imu {}/{} "
+        "odometry {}/{} corrections {}/{} mapping_jobs {}/{}",
+        kDepthReportScans, scans_.take_window_max_depth(), scans_.capacity(),
+        est_imu_.take_window_max_depth(), est_imu_.capacity(), out_imu_.take_window_max_depth(),
+        out_imu_.capacity(), odometry_.take_window_max_depth(), odometry_.capacity(),
+        corrections_.take_window_max_depth(), corrections_.capacity(),
+        to_mapping_.take_window_max_depth(), to_mapping_.capacity());
   }
 
   void mapping() {
@@ -296,16 +310,19 @@ class Pipeline {
     const auto ring = [&s](const char* name, const pipeline::RingStats& r) {
       s.set_counter(std::string("ring.") + name + ".dropped_newest", r.dropped_newest);
       s.set_counter(std::string("ring.") + name + ".dropped_oldest", r.dropped_oldest);
+      s.set_counter(std::string("ring.") + name + ".max_depth", r.max_depth);
     };
     ring("scans", scans_.stats());
     ring("estimator_imu", est_imu_.stats());
     ring("output_imu", out_imu_.stats());
     ring("odometry", odometry_.stats());
     ring("corrections", corrections_.stats());
+    ring("mapping_jobs", to_mapping_.stats());
     s.set_counter("mapping.skipped_busy", mapping_skipped_);
-    s.set_counter("output.published", output_.published());
-    s.set_counter("output.estimates_too_old", output_.estimates_too_old());
+    add_output_counters(s, output_);
   }
+
+  static constexpr std::uint64_t kDepthReportScans = 3000;  // 5 min of a 10 Hz lidar
 
   PipelineOptions opt_;
   io::Source& lidar_src_;

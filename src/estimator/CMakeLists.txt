@@ -17,7 +17,9 @@ target_link_libraries(lins_estimator PUBLIC lins_common Eigen3::Eigen)
 
 # Feature extraction hot loops: -O3 vectorises the straight per-point passes (curvature, beam
 # rejection, labels) and -fno-math-errno lets sqrt inline as one instruction. Neither changes
-# a result (no fast-math: IEEE order of operations kept).
+# a result (no fast-math: IEEE order of operations kept). -fno-math-errno defines a macro, so
+# these files cannot use the precompiled header (LINS_PCH).
 set_source_files_properties(feature_extractor.cpp feature_selection.cpp segmentation.cpp
   voxel_downsampler.cpp
-  PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>;-fno-math-errno")
+  PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>;-fno-math-errno"
+             SKIP_PRECOMPILE_HEADERS ON)

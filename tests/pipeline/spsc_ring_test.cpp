@@ -120,6 +120,22 @@ TEST(pipeline_ring, PopWaitTimesOutWhenEmptyAndWakesOnPush) {
   producer.join();
 }
 
+TEST(pipeline_ring, MaxDepthIsTheLargestBacklogSeenAndWindowsReset) {
+  SpscRing<int> ring(8);
+  for (int i = 0; i < 5; ++i) ASSERT_TRUE(ring.try_push(i));
+  int v = 0;
+  while (ring.try_pop(v)) {
+  }
+  EXPECT_EQ(ring.stats().max_depth, 5U);
+  EXPECT_EQ(ring.take_window_max_depth(), 5U);
+  EXPECT_EQ(ring.take_window_max_depth(), 0U);  // a new window starts empty
+  for (int i = 0; i < 2; ++i) ASSERT_TRUE(ring.try_push(i));
+  while (ring.try_pop(v)) {
+  }
+  EXPECT_EQ(ring.take_window_max_depth(), 2U);
+  EXPECT_EQ(ring.stats().max_depth, 5U);  // the whole-run maximum stays
+}
+
 TEST(pipeline_ring, RejectsZeroCapacity) {
   EXPECT_THROW(SpscRing<int>(0), std::invalid_argument);
 }

@@ -66,7 +66,17 @@ TEST(ReliabilityBlackout, LidarSilentFiveSecondsRecovers) {
   EXPECT_LE(faulted->ate_se3_m, 2.0 * clean->ate_se3_m);
   const auto whole = evaluate(d.groundtruth(), r.odometry());
   ASSERT_TRUE(whole);
+  // The published status: IMU-only through the blackout (after the predictor's 0.5 s timeout),
+  // then tracking again without a restart; the clean run is never IMU-only.
   const auto s = read_stats(r.stats());
+  const double imu_only = stat(s, "counters.poses.imu_only");
+  EXPECT_GT(imu_only, (kLength - 1.0) * 400.0);
+  EXPECT_LT(imu_only, (kLength + 0.5) * 400.0);
+  EXPECT_GE(stat(s, "counters.poses.imu_only_recoveries"), 1.0);
+  EXPECT_GT(stat(s, "counters.poses.tracking"), 0.5 * 400.0 * kDriveSeconds);
+  const auto clean_stats = read_stats(city_clean().stats());
+  EXPECT_EQ(stat(clean_stats, "counters.poses.imu_only"), 0.0);
+  EXPECT_EQ(stat(clean_stats, "counters.poses.imu_only_recoveries"), 0.0);
   record("LidarBlackout5s",
          "max pose gap in blackout " + fmt(max_gap(poses, b0 - 1.0, b1 + 1.0)) +
              " s, first scan estimate " + fmt(first_after - b1) +
@@ -75,7 +85,10 @@ TEST(ReliabilityBlackout, LidarSilentFiveSecondsRecovers) {
              fmt(whole->end_drift_m) + " m (clean " + fmt(city_clean_metrics().end_drift_m) +
              "), resets " + fmt(stat(s, "resets")) + ", estimator.imu_gaps " +
              fmt(stat(s, "counters.estimator.imu_gaps")) + ", output.estimates_too_old " +
-             fmt(stat(s, "counters.output.estimates_too_old")));
+             fmt(stat(s, "counters.output.estimates_too_old")) + ", poses imu_only " +
+             fmt(imu_only) + " tracking " + fmt(stat(s, "counters.poses.tracking")) +
+             " degraded " + fmt(stat(s, "counters.poses.degraded")) + " recoveries " +
+             fmt(stat(s, "counters.poses.imu_only_recoveries")));
 }
 
 }  // namespace

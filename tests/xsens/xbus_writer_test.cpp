@@ -122,5 +122,17 @@ TEST(XsensWriter, UtcFieldsRoundTripThroughUnixTime) {
   EXPECT_FALSE(utc_fields_to_time_ns({1000000000, 2023, 1, 1, 0, 0, 0, 4}).has_value());
 }
 
+// Regression (fuzz_mtdata2): a UtcTime year beyond the int64 nanosecond range (the field is a
+// uint16, so up to 65535) was multiplied into a signed overflow. It must be refused instead.
+TEST(XsensWriter, UtcYearsOutsideTheNanosecondRangeAreRefused) {
+  EXPECT_FALSE(utc_fields_to_time_ns({0, 65535, 12, 31, 23, 59, 59, 4}).has_value());
+  EXPECT_FALSE(utc_fields_to_time_ns({0, 2263, 1, 1, 0, 0, 0, 4}).has_value());
+  EXPECT_FALSE(utc_fields_to_time_ns({0, 1600, 1, 1, 0, 0, 0, 4}).has_value());
+  // The last whole day inside the range still converts: 2262-04-10 = day 106 750 after 1970.
+  const auto last = utc_fields_to_time_ns({0, 2262, 4, 10, 0, 0, 0, 4});
+  ASSERT_TRUE(last.has_value());
+  EXPECT_EQ(*last, 106750LL * 86400 * 1'000'000'000LL);
+}
+
 }  // namespace
 }  // namespace lins::xsens

@@ -45,6 +45,7 @@ struct RingStats {
   std::uint64_t dropped_newest = 0;  ///< new elements discarded on overflow
   std::uint64_t dropped_oldest = 0;  ///< queued elements discarded on overflow
   std::uint64_t blocked = 0;         ///< push() calls that had to wait for room (kBlock)
+  std::uint64_t max_depth = 0;       ///< most elements the consumer found queued at once
   [[nodiscard]] std::uint64_t dropped() const noexcept { return dropped_newest + dropped_oldest; }
 };
 
@@ -164,7 +165,13 @@ class SpscRing {
     s.dropped_newest = dropped_newest_.load(std::memory_order_relaxed);
     s.dropped_oldest = dropped_oldest_.load(std::memory_order_relaxed);
     s.blocked = blocked_.load(std::memory_order_relaxed);
+    s.max_depth = max_depth_.load(std::memory_order_relaxed);
     return s;
+  }
+  /// The most elements the consumer found queued since the previous call (any thread may ask;
+  /// a depth is seen when the consumer refreshes its view of the producer's index).
+  [[nodiscard]] std::uint64_t take_window_max_depth() noexcept {
+    return window_depth_.exchange(0, std::memory_order_relaxed);
   }
 
  private:
@@ -243,7 +250,18 @@ class SpscRing {
   [[nodiscard]] bool element_available(std::uint64_t h) noexcept {
     if (h < tail_cache_) return true;
     tail_cache_ = tail_.load(std::memory_order_acquire);
-    return h < tail_cache_;
+    if (h >= tail_cache_) return false;
+    note_depth(tail_cache_ - h);
+    return true;
+  }
+
+  void note_depth(std::uint64_t d) noexcept {
+    if (d > max_depth_.load(std::memory_order_relaxed)) {
+      max_depth_.store(d, std::memory_order_relaxed);
+    }
+    std::uint64_t w = window_depth_.load(std::memory_order_relaxed);
+    while (d > w && !window_depth_.compare_exchange_weak(w, d, std::memory_order_relaxed)) {
+    }
   }
 
   /// kDropOldest: claims element h (the producer may be discarding it concurrently), copies it.
@@ -284,6 +302,8 @@ class SpscRing {
   std::uint64_t tail_cache_ = 0;
   std::atomic<std::uint64_t> claim_{kNoClaim};
   std::atomic<std::uint64_t> popped_{0};
+  std::atomic<std::uint64_t> max_depth_{0};
+  std::atomic<std::uint64_t> window_depth_{0};  // also reset by take_window_max_depth()
 
   // Sleep/wake word (bit 0: consumer sleeping; push adds 2).
   alignas(kCacheLine) std::atomic<std::uint32_t> wake_word_{0};
