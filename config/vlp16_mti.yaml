@@ -103,6 +103,7 @@ estimator:                      # LIO: feature extraction + robocentric iterated
     max_covariance: 10000       # SI units of each state; a larger error-state variance = divergence (reset)
     consistency_window: 20      # scans; window of the lidar/IMU consistency test (NIS)
     max_mean_nis: 5             # NIS per degree of freedom (1 = consistent); above: lidar and IMU disagree, poses degraded
+    inconsistent_reset_scans: 20  # inconsistent scans with no consistent one between = divergence: reset to the last consistent biases (0 = never)
   init:
     window_s: 1                 # s; IMU averaging window of the start-up
     gravity: 9.81               # m/s^2; local gravity magnitude

@@ -67,6 +67,11 @@ void add_frontend_counters(RunStats& s, const LidarFrontEnd& lidar, const ImuFro
   s.set_counter("assembler.late_points", a.late_points);
   s.set_counter("lidar_clock.unlocked_packets", lidar.clock().unlocked_packets);
   s.set_counter("lidar_clock.receive_steps", lidar.clock().receive_steps);
+  s.set_counter("lidar_clock.rollovers", lidar.clock().rollovers);
+  s.set_counter("lidar_clock.hour_corrections", lidar.clock().hour_corrections);
+  s.set_counter("lidar_clock.reordered", lidar.clock().reordered);
+  s.set_counter("lidar_clock.lock_changes", lidar.clock().lock_changes);
+  s.set_counter("lidar_clock.clock_steps", lidar.clock().clock_steps);
   s.set_counter("imu_clock.receive_steps", imu.clock().receive_steps);
   const auto& i = imu.stats();
   s.set_counter("imu.samples", i.samples);
@@ -90,6 +95,7 @@ void add_chain_counters(RunStats& s, const EstimationChain& chain) {
   s.set_counter("estimator.resets", c.resets);
   s.set_counter("estimator.rejected_scans", c.rejected_scans);
   s.set_counter("estimator.inconsistent_scans", c.inconsistent_scans);
+  s.set_counter("estimator.inconsistency_resets", c.inconsistency_resets);
   s.set_counter("mapping.keyframes", chain.mapper().keyframes());
   s.set_counter("mapping.loop_closures", chain.mapper().loop_closures());
 }

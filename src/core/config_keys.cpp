@@ -124,6 +124,7 @@ std::vector<ConfigKey> build_keys() {
     make_key("estimator.filter.max_covariance", [](C& c) { return &c.estimator.filter.max_covariance; }, above(0.0, 1e12), "largest error-state variance before a reset (SI units of each state)"),
     make_key("estimator.filter.consistency_window", [](C& c) { return &c.estimator.filter.consistency_window; }, range(1, 1000), "scans over which the lidar/IMU consistency (NIS) is averaged"),
     make_key("estimator.filter.max_mean_nis", [](C& c) { return &c.estimator.filter.max_mean_nis; }, above(0.0, 1e9), "mean NIS per degree of freedom over the window above which lidar and IMU disagree (scans reported degraded)"),
+    make_key("estimator.filter.inconsistent_reset_scans", [](C& c) { return &c.estimator.filter.inconsistent_reset_scans; }, range(0, 100000), "inconsistent scans with no consistent one between them that count as divergence: biases back to the last consistent scan's, covariance re-initialised (0 = never)"),
     make_key("estimator.init.window_s", [](C& c) { return &c.estimator.init.window_s; }, above(0.05, 60.0), "s, IMU averaging window of the start-up"),
     make_key("estimator.init.gravity", [](C& c) { return &c.estimator.init.gravity; }, above(9.0, 10.5), "m/s^2, local gravity magnitude"),
     make_key("estimator.init.stationary_gyro_std", [](C& c) { return &c.estimator.init.stationary_gyro_std; }, above(0.0, 10.0), "rad/s, gyro std below which the start is stationary"),

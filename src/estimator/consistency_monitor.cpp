@@ -9,6 +9,7 @@ ConsistencyMonitor::ConsistencyMonitor(std::uint32_t window, double max_mean_nis
     : ring_(std::max<std::uint32_t>(window, 1U)), max_mean_nis_(max_mean_nis) {}
 
 bool ConsistencyMonitor::add(double nis, std::uint32_t dof) {
+  passed_ = false;
   if (settle_ > 0) {
     --settle_;
     return false;
@@ -28,7 +29,9 @@ bool ConsistencyMonitor::add(double nis, std::uint32_t dof) {
     sum_dof_ += ring_[i].dof;
   }
   // A scan that carries no test is never flagged itself; it only leaves the window shorter.
-  return dof > 0 && count_ == ring_.size() && mean() > max_mean_nis_;
+  const bool tested = dof > 0 && count_ == ring_.size();
+  passed_ = tested && mean() <= max_mean_nis_;
+  return tested && !passed_;
 }
 
 void ConsistencyMonitor::clear() {
@@ -38,6 +41,7 @@ void ConsistencyMonitor::clear() {
   sum_nis_ = 0.0;
   sum_dof_ = 0;
   settle_ = ring_.size();
+  passed_ = false;
 }
 
 double ConsistencyMonitor::mean() const noexcept {

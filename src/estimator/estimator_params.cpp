@@ -60,6 +60,7 @@ FilterParams filter_from_config(const EstimatorFilterConfig& c) {
   p.max_covariance = c.max_covariance;
   p.consistency_window = c.consistency_window;
   p.max_mean_nis = c.max_mean_nis;
+  p.inconsistent_reset_scans = c.inconsistent_reset_scans;
   return p;
 }
 

@@ -156,6 +156,9 @@ OdometryResult LidarInertialOdometry::try_initialize(const Scan& scan, OdometryR
                                            params_.filter.init_velocity_std_moving *
                                            Mat3::Identity();
   last_good_ = init->state;
+  consistent_ba_ = init->state.ba;
+  consistent_bg_ = init->state.bg;
+  inconsistent_run_ = 0;
   world_body_.setIdentity();
   world_body_.linear() = init->r_world_body;
   world_cov_.setZero();
@@ -191,6 +194,19 @@ void LidarInertialOdometry::reset_to_last_good(TimeNs dt_ns) {
   x.q.setIdentity();
   filter_.reset(x, initial_cov_);
   ++counters_.resets;
+}
+
+void LidarInertialOdometry::reset_to_consistent_biases(TimeNs dt_ns) {
+  // A persistent lidar / IMU disagreement drags the biases (and through them the attitude)
+  // away: restart from the last good state with the biases of the last consistent scan.
+  LocalState x = last_good_;
+  x.p = last_good_.v * to_seconds(dt_ns);
+  x.q.setIdentity();
+  x.ba = consistent_ba_;
+  x.bg = consistent_bg_;
+  filter_.reset(x, initial_cov_);
+  ++counters_.resets;
+  ++counters_.inconsistency_resets;
 }
 
 void LidarInertialOdometry::deskew_features(const Scan& scan, bool corrected) {
@@ -295,9 +311,26 @@ OdometryResult LidarInertialOdometry::process_scan(const Scan& scan) {
       consistency_.add(report.nis, report.applied ? report.nis_dof : 0U);  // issue 7
   result.nis = report.applied ? report.nis : 0.0;
   result.mean_nis = consistency_.mean();
-  if (result.reset_reason != ResetReason::kNone) {
+  // Flagged scans since the last one that passed the test (untested scans leave it unchanged).
+  if (inconsistent) {
+    ++inconsistent_run_;
+  } else if (consistency_.passed()) {
+    inconsistent_run_ = 0;
+  }
+  const std::uint32_t reset_after = params_.filter.inconsistent_reset_scans;
+  if (result.reset_reason == ResetReason::kNone && reset_after > 0 &&
+      inconsistent_run_ >= reset_after) {
+    result.reset_reason = ResetReason::kInconsistent;
+    result.inconsistent = true;
+    ++counters_.inconsistent_scans;
+    reset_to_consistent_biases(scan.end_time - t_prev);
+    consistency_.clear();
+    inconsistent_run_ = 0;
+    result.status = OdometryStatus::kReset;
+  } else if (result.reset_reason != ResetReason::kNone) {
     reset_to_last_good(scan.end_time - t_prev);
     consistency_.clear();
+    inconsistent_run_ = 0;
     result.status = OdometryStatus::kReset;
   } else if (inconsistent) {
     // Lidar and IMU disagree scan after scan (wrong extrinsic, miscalibrated IMU): the update
@@ -312,6 +345,10 @@ OdometryResult LidarInertialOdometry::process_scan(const Scan& scan) {
     if (!report.applied) ++counters_.insufficient_scans;
   } else {
     result.status = OdometryStatus::kTracking;
+  }
+  if (consistency_.passed()) {
+    consistent_ba_ = filter_.state().ba;
+    consistent_bg_ = filter_.state().bg;
   }
 
   t = Clock::now();

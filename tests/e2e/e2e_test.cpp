@@ -42,11 +42,20 @@ std::vector<TumPose> read_tum(const fs::path& p) {
   return out;
 }
 
-/// Simulates `seconds` of `scene` and replays it (cached per work directory within one run).
+/// The linsd binary's size and modification time: a rebuilt linsd gets fresh replays.
+std::string linsd_stamp() {
+  std::error_code ec;
+  const auto size = fs::file_size(LINSD_EXE, ec);
+  const auto mtime = fs::last_write_time(LINSD_EXE, ec).time_since_epoch().count();
+  return std::to_string(size) + "_" + std::to_string(mtime);
+}
+
+/// Simulates `seconds` of `scene` and replays it. The drive is cached in the work directory;
+/// the replay is cached per linsd binary (ctest runs every test in its own process).
 struct Drive {
   fs::path dir;
   fs::path sim() const { return dir / "sim"; }
-  fs::path run_dir() const { return dir / "run"; }
+  fs::path run_dir() const { return dir / ("run_" + linsd_stamp()); }
 };
 
 Drive make_drive(const std::string& scene, int seconds, int seed, const std::string& extra = "") {
@@ -61,6 +70,10 @@ Drive make_drive(const std::string& scene, int seconds, int seed, const std::str
     EXPECT_EQ(rc, 0) << "lins-sim failed for " << scene;
   }
   if (!fs::exists(d.run_dir() / "stats.json")) {
+    for (const auto& e : fs::directory_iterator(d.dir)) {  // replays of older linsd builds
+      const std::string name = e.path().filename().string();
+      if (name.rfind("run", 0) == 0 && e.path() != d.run_dir()) fs::remove_all(e.path());
+    }
     const int rc = run(std::string(LINSD_EXE) + " replay -c " + (d.sim() / "config.yaml").string() +
                        " --lidar " + (d.sim() / "lidar.pcap").string() + " --imu " +
                        (d.sim() / "imu.xlog").string() + " --out " + d.run_dir().string() +

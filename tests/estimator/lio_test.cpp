@@ -108,7 +108,12 @@ std::uint32_t inconsistent_scans(const RunSummary& s) {
   std::uint32_t n = 0;
   for (const OdometryResult& r : s.results) {
     if (r.inconsistent) {
-      EXPECT_EQ(r.status, OdometryStatus::kDegenerate);
+      // Degraded, or the scan that ended a long enough run of them with a reset.
+      if (r.status == OdometryStatus::kReset) {
+        EXPECT_EQ(r.reset_reason, ResetReason::kInconsistent);
+      } else {
+        EXPECT_EQ(r.status, OdometryStatus::kDegenerate);
+      }
       ++n;
     }
   }
@@ -127,6 +132,34 @@ TEST(EstimatorLio, WrongExtrinsicIsReportedInconsistent) {
   EXPECT_EQ(inconsistent_scans(good), 0U);
   EXPECT_GT(inconsistent_scans(bad), 0U);
   for (const OdometryResult& r : bad.results) EXPECT_TRUE(std::isfinite(r.mean_nis));
+}
+
+TEST(EstimatorLio, PersistentInconsistencyResetsTheFilter) {
+  // Issue 7: when lidar and IMU keep disagreeing, the filter is treated as diverged: after
+  // inconsistent_reset_scans flagged scans in a row it restarts from the last consistent biases
+  // (reported as a reset). The right extrinsic never gets there.
+  const Sequence& seq = courtyard_sequence();
+  EstimatorParams params;
+  params.filter.consistency_window = 5;
+  params.filter.inconsistent_reset_scans = 3;
+  const RunSummary good = run(seq, seq.lidar_in_body, params);
+  Eigen::Isometry3d wrong = seq.lidar_in_body;
+  wrong.linear() = Eigen::AngleAxisd(0.61, Eigen::Vector3d::UnitX()) * seq.lidar_in_body.linear();
+  const RunSummary bad = run(seq, wrong, params);
+  print("rotation off 35 deg, reset after 3", bad);
+  const auto inconsistency_resets = [](const RunSummary& s) {
+    std::uint32_t n = 0;
+    for (const OdometryResult& r : s.results) {
+      n += r.reset_reason == ResetReason::kInconsistent ? 1U : 0U;
+      EXPECT_TRUE(r.pose.matrix().allFinite());
+    }
+    return n;
+  };
+  EXPECT_EQ(inconsistency_resets(good), 0U);
+  EXPECT_GE(inconsistency_resets(bad), 1U);
+  EXPECT_GE(bad.resets, inconsistency_resets(bad));
+  params.filter.inconsistent_reset_scans = 0;  // off: flagged, never reset
+  EXPECT_EQ(inconsistency_resets(run(seq, wrong, params)), 0U);
 }
 
 TEST(EstimatorLio, OpenGroundIsReportedDegenerate) {

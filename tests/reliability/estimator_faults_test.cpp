@@ -24,7 +24,8 @@ std::string report(const std::map<std::string, double>& s) {
   for (const char* k :
        {"degeneracy_events", "resets", "counters.estimator.degenerate_scans",
         "counters.estimator.insufficient_scans", "counters.estimator.resets",
-        "counters.estimator.rejected_scans", "iterations.converged_scans", "scans"}) {
+        "counters.estimator.rejected_scans", "counters.estimator.inconsistent_scans",
+        "counters.estimator.inconsistency_resets", "iterations.converged_scans", "scans"}) {
     out += std::string(out.empty() ? "" : ", ") + k + " " + fmt(stat(s, k));
   }
   return out;
@@ -60,8 +61,11 @@ void corrupted_extrinsic(const std::string& set, const std::string& name) {
   expect_sane_map(r.dir / "map.pcd");
   const auto s = read_stats(r.stats());
   const auto clean = read_stats(city_clean().stats());
-  // Detected: more degeneracy / resets / rejections than the clean run.
+  // Detected: more degeneracy / resets / rejections than the clean run; the lasting
+  // disagreement is treated as divergence and reset (estimator.filter.inconsistent_reset_scans).
   EXPECT_GT(detections(s), detections(clean)) << report(s);
+  EXPECT_GE(stat(s, "counters.estimator.inconsistency_resets"), 1.0) << report(s);
+  EXPECT_EQ(stat(clean, "counters.estimator.inconsistency_resets"), 0.0);
   // Poses keep flowing to the end of the drive.
   EXPECT_GT(poses_after(read_tum(r.poses()), start_time(city_drive()) + kDriveSeconds - 2.0), 400U);
   std::string drift = "does not evaluate";

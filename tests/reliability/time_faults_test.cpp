@@ -27,7 +27,9 @@ TimeOutcome run_time_fault(const Drive& d, const fs::path& pcap, const std::stri
                    fmt(city_clean_metrics().end_drift_m) + "), ATE SE3 " +
                    fmt(o.metrics.ate_se3_m) + ", scans " +
                    fmt(stat(o.stats, "counters.assembler.scans")) + ", unlocked_packets " +
-                   fmt(stat(o.stats, "counters.lidar_clock.unlocked_packets")) +
+                   fmt(stat(o.stats, "counters.lidar_clock.unlocked_packets")) + ", rollovers " +
+                   fmt(stat(o.stats, "counters.lidar_clock.rollovers")) + ", receive_steps " +
+                   fmt(stat(o.stats, "counters.lidar_clock.receive_steps")) +
                    ", invalid_stamps " + fmt(stat(o.stats, "counters.lidar.invalid_stamps")) +
                    ", late_packets " + fmt(stat(o.stats, "counters.assembler.late_packets")) +
                    ", dropped_scans " + fmt(stat(o.stats, "counters.assembler.dropped_scans")));
@@ -47,6 +49,9 @@ TEST(ReliabilityTime, TopOfHourRolloverInsideCapture) {
   const auto clean = read_stats(city_clean().stats());
   EXPECT_GE(stat(o.stats, "counters.assembler.scans"), stat(clean, "counters.assembler.scans") - 1);
   EXPECT_EQ(stat(o.stats, "counters.lidar.invalid_stamps"), 0.0);
+  // Reported: the wrap is counted (the clean drive, inside one hour, has none).
+  EXPECT_GE(stat(o.stats, "counters.lidar_clock.rollovers"), 1.0);
+  EXPECT_EQ(stat(clean, "counters.lidar_clock.rollovers"), 0.0);
   ASSERT_GT(o.metrics.pairs, 10);
   EXPECT_LE(o.metrics.end_drift_m, 2.0 * city_clean_metrics().end_drift_m);
 }
@@ -72,6 +77,8 @@ TEST(ReliabilityTime, ReceiveClockStepsBackwards) {
             0.9 * static_cast<double>(poses_after(read_tum(city_clean().odometry()), after)));
   // The sensor stays locked: the step is absorbed, not mapped onto the stepped host clock.
   EXPECT_EQ(stat(o.stats, "counters.lidar_clock.unlocked_packets"), 0.0);
+  // Reported: one host-clock step absorbed.
+  EXPECT_EQ(stat(o.stats, "counters.lidar_clock.receive_steps"), 1.0);
   ASSERT_GT(o.metrics.pairs, 10);
   EXPECT_LE(o.metrics.end_drift_m, 2.0 * city_clean_metrics().end_drift_m);
 }

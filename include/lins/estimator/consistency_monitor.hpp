@@ -23,6 +23,9 @@ class ConsistencyMonitor {
   /// are neither tested nor kept): the re-initialised covariance makes their NIS meaningless.
   void clear();
 
+  /// Whether the latest add() was tested over a full window and passed.
+  [[nodiscard]] bool passed() const noexcept { return passed_; }
+
   /// Mean NIS per degree of freedom over the window (0 while empty).
   [[nodiscard]] double mean() const noexcept;
 
@@ -37,6 +40,7 @@ class ConsistencyMonitor {
   double sum_nis_ = 0.0;
   std::uint64_t sum_dof_ = 0;
   std::size_t settle_ = 0;  ///< scans still to skip after a reset
+  bool passed_ = false;
   double max_mean_nis_;
 };
 

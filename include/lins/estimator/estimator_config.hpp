@@ -63,6 +63,7 @@ struct EstimatorFilterConfig {
   double max_covariance = 1e4;              ///< estimator.filter.max_covariance
   std::uint32_t consistency_window = 20;    ///< estimator.filter.consistency_window, scans
   double max_mean_nis = 5.0;                ///< estimator.filter.max_mean_nis (per degree of freedom)
+  std::uint32_t inconsistent_reset_scans = 20;  ///< estimator.filter.inconsistent_reset_scans
 
   bool operator==(const EstimatorFilterConfig&) const = default;
 };

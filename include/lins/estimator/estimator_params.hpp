@@ -79,6 +79,11 @@ struct FilterParams {
   /// wrong extrinsic, a miscalibrated IMU): those scans are reported degraded.
   std::uint32_t consistency_window = 20;  ///< estimator.filter.consistency_window, scans
   double max_mean_nis = 5.0;              ///< estimator.filter.max_mean_nis
+  /// After this many inconsistent scans with no consistent one between them (scans without a
+  /// test do not count either way) the filter is treated as diverged and reset:
+  /// the biases go back to those of the last scan that passed the test and the covariance to
+  /// its start value (0 = never; estimator.filter.inconsistent_reset_scans).
+  std::uint32_t inconsistent_reset_scans = 20;
 
   bool operator==(const FilterParams&) const = default;
 };

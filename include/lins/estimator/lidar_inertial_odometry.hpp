@@ -36,6 +36,7 @@ struct EstimatorCounters {
   std::uint64_t inconsistent_scans = 0;  ///< lidar and IMU disagree over the window (degraded)
   std::uint64_t insufficient_scans = 0;  ///< too few correspondences: IMU only
   std::uint64_t resets = 0;
+  std::uint64_t inconsistency_resets = 0;  ///< of the resets: inconsistent_reset_scans in a row
   std::uint64_t rejected_scans = 0;  ///< time order violations
 };
 
@@ -63,6 +64,7 @@ class LidarInertialOdometry {
   void propagate_to(TimeNs t_end);
   void step_imu(const ImuReading& next, TimeNs t_next);
   [[nodiscard]] ResetReason check_divergence(const UpdateReport& report) const;
+  void reset_to_consistent_biases(TimeNs dt_ns);
   void reset_to_last_good(TimeNs dt_ns);
   void deskew_features(const Scan& scan, bool corrected);
   void compose_and_reanchor(OdometryResult& result);
@@ -88,6 +90,9 @@ class LidarInertialOdometry {
   TimeNs last_imu_time_ = 0;
   StateCov initial_cov_ = StateCov::Zero();
   LocalState last_good_;  ///< re-anchored state after the last good scan
+  Vec3 consistent_ba_ = Vec3::Zero();  ///< biases after the last scan that passed the NIS test
+  Vec3 consistent_bg_ = Vec3::Zero();
+  std::uint32_t inconsistent_run_ = 0;  ///< inconsistent scans in a row
   Eigen::Isometry3d world_body_ = Eigen::Isometry3d::Identity();  ///< x_w^{b_k} (as T_w_b)
   Mat6 world_cov_ = Mat6::Zero();
   RelativeMotion last_motion_;

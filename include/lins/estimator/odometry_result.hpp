@@ -26,6 +26,7 @@ enum class ResetReason : std::uint8_t {
   kResidual,         ///< RMS residual beyond the limit after the update
   kCovariance,       ///< covariance diagonal beyond the limit
   kTimeOrder,        ///< scan end time not after the previous one (scan ignored)
+  kInconsistent,     ///< lidar and IMU disagreed (NIS test) for inconsistent_reset_scans scans
 };
 
 struct StageTimings {  ///< steady_clock, ns; informational only (never affects results)
