@@ -75,7 +75,8 @@ TSAN_OPTIONS="halt_on_error=1" ctest --test-dir build-tsan -R pipeline_ring_test
 
 if [ "${LINS_TSAN_SUITE:-0}" = "1" ]; then
   echo "== ThreadSanitizer: pipeline, daemon and live tests (LINS_TSAN_SUITE=1)"
-  cmake --build build-tsan -j"$jobs"
+  cmake --build build-tsan -j"$jobs" --target pipeline_ring_test pipeline_test estimate_fuser_test \
+    live_test linsd lins-sim lins-listen
   TSAN_OPTIONS="halt_on_error=1" ctest --test-dir build-tsan --output-on-failure -j1 --timeout 2700 \
     -R '^(pipeline_|estimate_fuser_test|live_test)'
 fi

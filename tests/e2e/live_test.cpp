@@ -41,6 +41,22 @@ using namespace std::chrono_literals;
 constexpr int kDriveSeconds = 20;
 constexpr double kLeadSeconds = 5.0;  // simulation runs ahead while linsd starts
 
+// Under ASan or TSan the daemon runs several times slower than real time, so the live run drops
+// scans as live mode should and its result differs from the replay by more than the bound.
+// The real-time bounds (live vs replay, SIGTERM latency) are asserted by the unsanitized
+// build that CI runs; a sanitized build reports them and checks everything else.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kRealTimeBuild = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+constexpr bool kRealTimeBuild = false;
+#else
+constexpr bool kRealTimeBuild = true;
+#endif
+#else
+constexpr bool kRealTimeBuild = true;
+#endif
+
 using lins::e2e::json_number;
 using lins::e2e::slurp;
 
@@ -230,7 +246,7 @@ TEST(LiveDaemon, PosePerImuSampleMatchesReplayAndStopsCleanly) {
   EXPECT_EQ(listen.wait(5s), 0);
   const std::string log = slurp(dir / "linsd.log");
   EXPECT_EQ(linsd_rc, 0) << log;
-  EXPECT_LT(stop_s, 1.0) << "SIGTERM to exit";
+  if (kRealTimeBuild) EXPECT_LT(stop_s, 1.0) << "SIGTERM to exit";
   ASSERT_TRUE(fs::exists(dir / "state" / "map.pcd")) << log;
   EXPECT_NE(slurp(dir / "state" / "map.pcd").find("\nPOINTS "), std::string::npos);
   EXPECT_NE(log.find("xsens: device configured"), std::string::npos) << log;
@@ -293,8 +309,13 @@ TEST(LiveDaemon, PosePerImuSampleMatchesReplayAndStopsCleanly) {
             << ", lidar unlocked packets " << summary_counter(log, "lidar_clock.unlocked_packets")
             << '\n';
   EXPECT_EQ(matched, live.size()) << "live pose times differ from the replay's";
-  EXPECT_LE(end_diff, 0.001 * distance);
-  EXPECT_LE(max_diff, 0.002 * distance);
+  if (kRealTimeBuild) {
+    EXPECT_LE(end_diff, 0.001 * distance);
+    EXPECT_LE(max_diff, 0.002 * distance);
+  } else {
+    std::cout << "[sanitized build] slower than real time: the live-vs-replay and SIGTERM "
+                 "bounds are reported, not asserted (the unsanitized build asserts them)\n";
+  }
   EXPECT_EQ(summary_counter(log, "lidar_clock.unlocked_packets"), 0.0);
   fs::remove_all(dir / "rec");  // 20 MB of capture: keep only the logs
 }
