@@ -246,7 +246,9 @@ TEST(LiveDaemon, PosePerImuSampleMatchesReplayAndStopsCleanly) {
   EXPECT_EQ(listen.wait(5s), 0);
   const std::string log = slurp(dir / "linsd.log");
   EXPECT_EQ(linsd_rc, 0) << log;
-  if (kRealTimeBuild) EXPECT_LT(stop_s, 1.0) << "SIGTERM to exit";
+  if (kRealTimeBuild) {
+    EXPECT_LT(stop_s, 1.0) << "SIGTERM to exit";
+  }
   ASSERT_TRUE(fs::exists(dir / "state" / "map.pcd")) << log;
   EXPECT_NE(slurp(dir / "state" / "map.pcd").find("\nPOINTS "), std::string::npos);
   EXPECT_NE(log.find("xsens: device configured"), std::string::npos) << log;
