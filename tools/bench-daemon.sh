@@ -6,7 +6,11 @@
 #               socket, over a 5-minute replay at real-time speed (--speed realtime --publish):
 #               p50 / p99 from stats.json (target p99 <= 200 us). With LINS_BENCH_FIFO=1 the
 #               threads run SCHED_FIFO (realtime.*.priority, as the systemd unit permits).
-# usage: bash tools/bench-daemon.sh [throughput|latency|all] [latency seconds, default 300]
+#   scan        per-scan CPU on real drives (issues 4 and 5): `linsd replay --deterministic` (one
+#               thread: each stage's time is its CPU time) on the five 60 s lins-sim scenes, 3 runs
+#               each; prints the median over runs of each stage's per-scan median (stats.json) and
+#               of scan_total = extraction + LIO + mapping of the same scan (target <= 8 ms).
+# usage: bash tools/bench-daemon.sh [throughput|latency|scan|all] [latency seconds, default 300]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 b=${LINS_BUILD_DIR:-build}
@@ -46,6 +50,25 @@ t = json.load(open(sys.argv[1]))["stage_timing_ms"]
 print(", ".join(f"{k} {t[k]['median']:.2f} ms" for k in ("extraction", "lio", "mapping")))
 PY
 )"
+fi
+if [ "$what" = scan ] || [ "$what" = all ]; then
+  for scene in city port park forest parking; do
+    d=$(sim "$scene" 60 1)
+    for i in 1 2 3; do
+      "$b/src/app/linsd" replay -c "$d/config.yaml" --lidar "$d/lidar.pcap" --imu "$d/imu.xlog" \
+        --out "$work/scan-$scene-$i" --deterministic --no-progress --log-level warn
+    done
+    python3 - "$scene" "$work"/scan-"$scene"-{1,2,3}/stats.json <<'PY'
+import json, statistics, sys
+runs = [json.load(open(f))["stage_timing_ms"] for f in sys.argv[2:]]
+keys = ("extraction", "lio", "mapping", "scan_total")
+med = {k: statistics.median(r[k]["median"] for r in runs) for k in keys}
+p99 = statistics.median(r["scan_total"]["p99"] for r in runs)
+print(f"scan CPU, {sys.argv[1]:8s} 60 s (median of 3 runs): " +
+      ", ".join(f"{k} {med[k]:.2f} ms" for k in keys) + f"; scan_total p99 {p99:.2f} ms" +
+      f" (target scan_total <= 8 ms: {'met' if med['scan_total'] <= 8.0 else 'NOT met'})")
+PY
+  done
 fi
 if [ "$what" = latency ] || [ "$what" = all ]; then
   d=$(sim city "$latency_s" 2)

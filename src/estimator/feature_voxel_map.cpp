@@ -62,20 +62,48 @@ void FeatureVoxelMap::build(std::span<const FeaturePoint> points, float voxel) {
 void FeatureVoxelMap::gather(float x, float y, float z, float max_d2, RingBest& out) const {
   std::fill_n(out.first.begin(), rings_, Best{kInf, -1});
   std::fill_n(out.second.begin(), rings_, Best{kInf, -1});
-  const auto cx = static_cast<std::int32_t>(std::floor(x * inv_voxel_));
-  const auto cy = static_cast<std::int32_t>(std::floor(y * inv_voxel_));
-  const auto cz = static_cast<std::int32_t>(std::floor(z * inv_voxel_));
+  const float sx = x * inv_voxel_;
+  const float sy = y * inv_voxel_;
+  const float sz = z * inv_voxel_;
+  const auto cx = static_cast<std::int32_t>(std::floor(sx));
+  const auto cy = static_cast<std::int32_t>(std::floor(sy));
+  const auto cz = static_cast<std::int32_t>(std::floor(sz));
+  // Squared distance from the query to the near face of the neighbour at offset -1 / 0 / +1
+  // along each axis: a voxel whose nearest point is beyond max_d2 holds no candidate and is
+  // not visited (the visiting order of the others is unchanged). The bound has a margin far
+  // above the rounding of the gaps, so no voxel holding a point within max_d2 is ever skipped:
+  // the result is the same as visiting all 27.
+  const float voxel = 1.F / inv_voxel_;
+  const float skip_beyond = max_d2 * 1.001F + 1e-6F;
+  const auto gaps = [voxel](float s, std::int32_t c) {
+    const float f = s - static_cast<float>(c);
+    const float lo = f * voxel;
+    const float hi = (1.F - f) * voxel;
+    return std::array<float, 3>{lo * lo, 0.F, hi * hi};
+  };
+  const std::array<float, 3> gx = gaps(sx, cx);
+  const std::array<float, 3> gy = gaps(sy, cy);
+  const std::array<float, 3> gz = gaps(sz, cz);
   std::array<std::uint32_t, 27> visited{};
   std::size_t n_visited = 0;
+  std::uint64_t seen = 0;  // buckets visited, by their low 6 bits (exact check on a hit)
   for (std::int32_t dx = -1; dx <= 1; ++dx) {
+    const float ex2 = gx[static_cast<std::size_t>(dx + 1)];
+    if (ex2 > skip_beyond) continue;
     for (std::int32_t dy = -1; dy <= 1; ++dy) {
+      const float exy2 = ex2 + gy[static_cast<std::size_t>(dy + 1)];
+      if (exy2 > skip_beyond) continue;
       for (std::int32_t dz = -1; dz <= 1; ++dz) {
+        if (exy2 + gz[static_cast<std::size_t>(dz + 1)] > skip_beyond) continue;
         const std::uint32_t b = bucket(cx + dx, cy + dy, cz + dz);
         if (start_[b] == start_[b + 1]) continue;  // empty
-        if (std::find(visited.begin(), visited.begin() + static_cast<std::ptrdiff_t>(n_visited),
+        const std::uint64_t bit = std::uint64_t{1} << (b & 63U);
+        if ((seen & bit) != 0 &&
+            std::find(visited.begin(), visited.begin() + static_cast<std::ptrdiff_t>(n_visited),
                       b) != visited.begin() + static_cast<std::ptrdiff_t>(n_visited)) {
           continue;  // two voxels hashed to one bucket: visit it once
         }
+        seen |= bit;
         visited[n_visited++] = b;
         for (std::uint32_t i = start_[b]; i < start_[b + 1]; ++i) {
           const FeaturePoint& p = sorted_[i];

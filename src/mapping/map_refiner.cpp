@@ -36,8 +36,8 @@ void MapRefiner::insert_features(const Eigen::Isometry3d& pose,
                                  std::span<const Eigen::Vector3f> edges,
                                  std::span<const Eigen::Vector3f> planes) {
   const Eigen::Isometry3f pf = pose.cast<float>();
-  for (const Eigen::Vector3f& p : edges) edges_.insert(pf * p);
-  for (const Eigen::Vector3f& p : planes) planes_.insert(pf * p);
+  edges_.insert_transformed(pf, edges);
+  planes_.insert_transformed(pf, planes);
 }
 
 void MapRefiner::rebuild_local_map() {

@@ -36,44 +36,57 @@ constexpr int kNeighbours = 5;
 
 }  // namespace
 
-ScanToMapMatcher::ScanToMapMatcher(const ScanToMapParams& params) : params_(params) {
+ScanToMapMatcher::ScanToMapMatcher(const ScanToMapParams& params)
+    : params_(params), queries_(std::max<std::uint32_t>(params.max_features, 1U)) {
   corr_.reserve(params.max_features);
+}
+
+template <typename F>
+void ScanToMapMatcher::for_each_neighbourhood(const Eigen::Isometry3d& pose,
+                                              std::span<const Eigen::Vector3f> pts,
+                                              const VoxelMap& map, F&& f) {
+  Neighbours nb;
+  // In chunks of the preallocated query buffer (one chunk unless called with more features
+  // than max_features).
+  for (std::size_t first = 0; first < pts.size(); first += queries_.size()) {
+    const std::size_t n = std::min(queries_.size(), pts.size() - first);
+    for (std::size_t i = 0; i < n; ++i) {
+      queries_[i] = (pose * pts[first + i].cast<double>()).cast<float>();
+    }
+    map.nearest_each(std::span<const Eigen::Vector3f>(queries_.data(), n), kNeighbours,
+                     params_.max_neighbour_dist, nb,
+                     [&](std::size_t i, const Neighbours& found) {
+                       if (corr_.size() == corr_.capacity() || found.count < kNeighbours) return;
+                       const Eigen::Vector3d p_body = pts[first + i].cast<double>();
+                       f(p_body, pose * p_body, found);
+                     });
+  }
 }
 
 void ScanToMapMatcher::search_edges(const Eigen::Isometry3d& pose,
                                     std::span<const Eigen::Vector3f> pts, const VoxelMap& map) {
-  Neighbours nb;
-  for (const Eigen::Vector3f& pb : pts) {
-    if (corr_.size() == corr_.capacity()) return;
-    const Eigen::Vector3d p_body = pb.cast<double>();
-    const Eigen::Vector3d pw = pose * p_body;
-    map.nearest(pw.cast<float>(), kNeighbours, params_.max_neighbour_dist, nb);
-    if (nb.count < kNeighbours) continue;
+  for_each_neighbourhood(pose, pts, map, [this](const Eigen::Vector3d& p_body,
+                                                const Eigen::Vector3d& pw, const Neighbours& nb) {
     Eigen::Vector3d c;
     Eigen::Matrix3d cov;
     spread(nb, c, cov);
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
     es.computeDirect(cov);
-    const Eigen::Vector3d ev = es.eigenvalues();                                 // ascending
-    if (ev(2) < static_cast<double>(params_.edge_line_ratio) * ev(1)) continue;  // not a line
+    const Eigen::Vector3d ev = es.eigenvalues();                                // ascending
+    if (ev(2) < static_cast<double>(params_.edge_line_ratio) * ev(1)) return;  // not a line
     const Eigen::Vector3d u = es.eigenvectors().col(2).normalized();
     const Eigen::Vector3d e = (pw - c) - u * u.dot(pw - c);  // perpendicular offset
     const double r = e.norm();
-    if (r > 1.0) continue;
+    if (r > 1.0) return;
     corr_.push_back({p_body, c, u, 0.0, true});
     ++edges_;
-  }
+  });
 }
 
 void ScanToMapMatcher::search_planes(const Eigen::Isometry3d& pose,
                                      std::span<const Eigen::Vector3f> pts, const VoxelMap& map) {
-  Neighbours nb;
-  for (const Eigen::Vector3f& pb : pts) {
-    if (corr_.size() == corr_.capacity()) return;
-    const Eigen::Vector3d p_body = pb.cast<double>();
-    const Eigen::Vector3d pw = pose * p_body;
-    map.nearest(pw.cast<float>(), kNeighbours, params_.max_neighbour_dist, nb);
-    if (nb.count < kNeighbours) continue;
+  for_each_neighbourhood(pose, pts, map, [this](const Eigen::Vector3d& p_body,
+                                                const Eigen::Vector3d& pw, const Neighbours& nb) {
     // Plane through the neighbours' centroid, normal = direction of least spread. (LOAM's
     // n.x + 1 = 0 least-squares form breaks down for planes through the map origin.)
     Eigen::Vector3d c;
@@ -83,18 +96,19 @@ void ScanToMapMatcher::search_planes(const Eigen::Isometry3d& pose,
     es.computeDirect(cov);
     const Eigen::Vector3d lam = es.eigenvalues();  // ascending
     // Neighbours along one scan ring are a line: its "normal" is arbitrary about the line.
-    if (lam(0) > static_cast<double>(params_.plane_flatness) * lam(1)) continue;
+    if (lam(0) > static_cast<double>(params_.plane_flatness) * lam(1)) return;
     const Eigen::Vector3d n = es.eigenvectors().col(0).normalized();
     const double d = -n.dot(c);
-    bool planar = true;
-    for (int i = 0; i < nb.count && planar; ++i) {
-      planar = std::abs(n.dot(nb.points[static_cast<std::size_t>(i)].cast<double>()) + d) <=
-               static_cast<double>(params_.max_plane_fit_error);
+    for (int j = 0; j < nb.count; ++j) {
+      if (std::abs(n.dot(nb.points[static_cast<std::size_t>(j)].cast<double>()) + d) >
+          static_cast<double>(params_.max_plane_fit_error)) {
+        return;  // not planar
+      }
     }
-    if (!planar || std::abs(n.dot(pw) + d) > 1.0) continue;
+    if (std::abs(n.dot(pw) + d) > 1.0) return;
     corr_.push_back({p_body, c, n, d, false});
     ++planes_;
-  }
+  });
 }
 
 // Residual r along unit direction `dir` at world point R p_b + t. With the right perturbation

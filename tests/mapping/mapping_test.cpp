@@ -59,6 +59,41 @@ TEST(MappingVoxelMap, NearestMatchesBruteForce) {
   }
 }
 
+// Neighbour voxels are skipped when their nearest face is farther than the k-th neighbour
+// found: the result must still equal a brute-force search, for k = 1, 5, 8, up to the full
+// half-voxel margin, on a dense map (many skips) and a sparse one (few).
+TEST(MappingVoxelMap, SkippedNeighbourVoxelsNeverHideANearerPoint) {
+  for (const float spacing : {0.05F, 0.3F}) {
+    VoxelMap map({1.0F, spacing, 20'000});
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(-4.F, 4.F);
+    std::vector<Eigen::Vector3f> pts;
+    for (int i = 0; i < 20'000; ++i) {
+      Eigen::Vector3f p(u(rng), u(rng), u(rng) * 0.25F);
+      if (map.insert(p)) pts.push_back(p);
+    }
+    Neighbours nb;
+    for (const int k : {1, 5, 8}) {
+      for (int q = 0; q < 300; ++q) {
+        const Eigen::Vector3f query(u(rng) * 0.9F, u(rng) * 0.9F, u(rng) * 0.2F);
+        map.nearest(query, k, 0.5F, nb);
+        std::vector<float> d;
+        for (const auto& p : pts) {
+          const float sq = (p - query).squaredNorm();
+          if (sq <= 0.25F) d.push_back(sq);
+        }
+        std::sort(d.begin(), d.end());
+        ASSERT_EQ(nb.count, static_cast<int>(std::min<std::size_t>(k, d.size())))
+            << "spacing " << spacing << " k " << k;
+        for (int i = 0; i < nb.count; ++i) {
+          ASSERT_FLOAT_EQ(nb.sq_dist[i], d[i]) << "spacing " << spacing << " k " << k;
+          ASSERT_FLOAT_EQ((nb.points[i] - query).squaredNorm(), d[i]);
+        }
+      }
+    }
+  }
+}
+
 TEST(MappingVoxelMap, SpacingCapAndFullPoolAreCounted) {
   VoxelMap map({1.0F, 0.2F, 2});
   EXPECT_TRUE(map.insert({0.1F, 0.1F, 0.1F}));

@@ -72,6 +72,11 @@ class ScanToMapMatcher {
     Eigen::Matrix<double, 6, 1> jtr = Eigen::Matrix<double, 6, 1>::Zero();
     double abs_residual_sum = 0.0;
   };
+  /// For each feature with kNeighbours map neighbours: f(p_body, p_world, neighbours), in
+  /// feature order (the lookups pipelined by VoxelMap::nearest_each).
+  template <typename F>
+  void for_each_neighbourhood(const Eigen::Isometry3d& pose, std::span<const Eigen::Vector3f> pts,
+                              const VoxelMap& map, F&& f);
   void search_edges(const Eigen::Isometry3d& pose, std::span<const Eigen::Vector3f> pts,
                     const VoxelMap& map);
   void search_planes(const Eigen::Isometry3d& pose, std::span<const Eigen::Vector3f> pts,
@@ -82,6 +87,7 @@ class ScanToMapMatcher {
 
   ScanToMapParams params_;
   std::vector<Correspondence> corr_;  ///< capacity max_features, never reallocated
+  std::vector<Eigen::Vector3f> queries_;  ///< world-frame features of one search (max_features)
   int edges_ = 0;
   int planes_ = 0;
 };
