@@ -5,8 +5,9 @@
 #  3. with clang present: builds the libFuzzer targets (ASan+UBSan) and runs each for a bounded time,
 #  4. builds the pipeline tests under ThreadSanitizer and runs them.
 #  5. optional (LINS_ASAN_SUITE=1): the whole GoogleTest suite again under ASan+UBSan (build-asan);
-#  6. optional (LINS_TSAN_SUITE=1): every pipeline and daemon test (threaded replay with all five
-#     threads, live daemon) under TSan, not only the ring stress tests (build-tsan).
+#  6. optional (LINS_TSAN_SUITE=1): every pipeline and daemon test (the in-process threaded
+#     pipeline with all five threads, the live daemon) under TSan, not only the ring stress tests
+#     (build-tsan).
 # Environment: LINS_FUZZ_SECONDS (default 20 per target), LINS_SKIP_SANITIZERS=1 to skip 3 to 6,
 # LINS_JOBS (default 2).
 set -euo pipefail
@@ -76,9 +77,9 @@ TSAN_OPTIONS="halt_on_error=1" ctest --test-dir build-tsan -R pipeline_ring_test
 if [ "${LINS_TSAN_SUITE:-0}" = "1" ]; then
   echo "== ThreadSanitizer: pipeline, daemon and live tests (LINS_TSAN_SUITE=1)"
   cmake --build build-tsan -j"$jobs" --target pipeline_ring_test pipeline_test estimate_fuser_test \
-    live_test linsd lins-sim lins-listen
+    daemon_alloc_test live_test linsd lins-sim lins-listen
   TSAN_OPTIONS="halt_on_error=1" ctest --test-dir build-tsan --output-on-failure -j1 --timeout 2700 \
-    -R '^(pipeline_|estimate_fuser_test|live_test)'
+    -R '^(pipeline_|estimate_fuser_test|daemon_alloc_test|live_test)'
 fi
 
 if [ "${LINS_ASAN_SUITE:-0}" = "1" ]; then
