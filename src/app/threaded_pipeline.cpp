@@ -223,11 +223,15 @@ class Pipeline {
     }
     if (job && (!o || to_mapping_.push(*job) != PushResult::kPushed)) (void)free_jobs_.push(*job);
     if (opt_.on_scan_processed) opt_.on_scan_processed(est_stats_.scans());
-    if (est_stats_.scans() % kDepthReportScans == 0) report_depths();
+    if (est_stats_.scans() % kDepthReportScans == 0) {
+      depth_report_due_.store(true, std::memory_order_release);
+    }
   }
 
   /// Every kDepthReportScans scans: the most elements each ring held in that window, so a long
-  /// run shows whether any queue grows (docs/reliability.md, "Long runs").
+  /// run shows whether any queue grows (docs/reliability.md, "Long runs"). Logged by the
+  /// mapping thread, the one with the most slack, so that formatting and writing the line
+  /// never delays the estimator or the output.
   void report_depths() {
     spdlog::info(
         "ring depth max over the last {} scans: scans {}/{} estimator_imu {}/{} output_imu {}/{} "
@@ -242,6 +246,7 @@ class Pipeline {
   void mapping() {
     apply_rt("lins-mapping", opt_.realtime.mapping);
     for (;;) {
+      if (depth_report_due_.exchange(false, std::memory_order_acq_rel)) report_depths();
       std::uint16_t j = 0;
       if (to_mapping_.pop_wait(j, 20ms)) {
         const mapping::MappingOutput m = chain_.process_mapping(jobs_[j]);
@@ -349,6 +354,7 @@ class Pipeline {
   std::atomic<bool> imu_done_{false};
   std::atomic<bool> est_done_{false};
   std::atomic<bool> map_done_{false};
+  std::atomic<bool> depth_report_due_{false};  ///< set by the estimator, logged by mapping
   std::atomic<TimeNs> imu_watermark_{0};  // newest IMU sample the estimator has taken
   std::uint64_t mapping_skipped_ = 0;  // estimator thread only
   RunStats est_stats_;                 // estimator thread only

@@ -21,7 +21,12 @@ LoopCloser::LoopCloser(const LoopClosureParams& params)
       matcher_(fine_params()),
       submap_edges_({1.0F, 0.2F, params.enabled ? 30'000U : 1U}),
       submap_planes_({1.0F, 0.2F, params.enabled ? 80'000U : 1U}) {
-  coarse_query_.reserve(4096);
+  // A keyframe holds at most keyframe_max_edges + keyframe_max_planes points (950 by default).
+  constexpr std::size_t kMaxQuery = 4096;
+  coarse_query_.reserve(kMaxQuery);
+  edge_query_.resize(kMaxQuery);
+  plane_query_.resize(kMaxQuery);
+  query_world_.resize(kMaxQuery);
 }
 
 std::optional<std::uint32_t> LoopCloser::find_candidate(const KeyframeStore& store) const {
@@ -60,9 +65,25 @@ void LoopCloser::build_submap(const KeyframeStore& store, std::uint32_t candidat
   }
 }
 
+int LoopCloser::score(const Eigen::Isometry3d& cand, float inlier_dist) {
+  const Eigen::Isometry3f cf = cand.cast<float>();
+  for (std::size_t i = 0; i < n_edge_query_; ++i) query_world_[i] = cf * edge_query_[i];
+  for (std::size_t i = 0; i < n_plane_query_; ++i) {
+    query_world_[n_edge_query_ + i] = cf * plane_query_[i];
+  }
+  int inliers = 0;
+  const auto count = [&inliers](std::size_t, const Neighbours& nb) { inliers += nb.count; };
+  Neighbours nb;
+  submap_edges_.nearest_each(std::span<const Eigen::Vector3f>(query_world_.data(), n_edge_query_),
+                             1, inlier_dist, nb, count);
+  submap_planes_.nearest_each(
+      std::span<const Eigen::Vector3f>(query_world_.data() + n_edge_query_, n_plane_query_), 1,
+      inlier_dist, nb, count);
+  return inliers;
+}
+
 Eigen::Isometry3d LoopCloser::coarse_search(const KeyframeStore& store, std::uint32_t current) {
   const Eigen::Isometry3d guess = store.at(current).pose;
-  const Eigen::Vector3d c = guess.translation();
   // Ground points match anywhere in x, y: score only points above the lowest ones (walls, poles,
   // trunks, edges), which are what pins the horizontal position and the yaw.
   float z_min = 1e9F;
@@ -77,38 +98,52 @@ Eigen::Isometry3d LoopCloser::coarse_search(const KeyframeStore& store, std::uin
       std::min<std::size_t>(total, static_cast<std::size_t>(params_.coarse_points));
   if (n == 0) return guess;
   const std::size_t stride = total / n;
-  Neighbours nb;
-  int best_score = -1;
+  n_edge_query_ = 0;
+  n_plane_query_ = 0;
+  for (std::size_t k = 0; k < total && n_edge_query_ + n_plane_query_ < query_world_.size();
+       k += stride) {
+    const QueryPoint& qp = coarse_query_[k];
+    if (qp.plane) {
+      plane_query_[n_plane_query_++] = qp.p;
+    } else {
+      edge_query_[n_edge_query_++] = qp.p;
+    }
+  }
+  // Coarse to fine: the whole window at twice the steps, scored with twice the inlier distance
+  // (so that the peak, about one inlier distance wide, is not missed between grid points), then
+  // the fine steps within one coarse step of the best. About 5x fewer candidates than the fine
+  // grid over the whole window. Ties keep the first candidate in the scan order.
   Eigen::Isometry3d best = guess;
-  const int ny = static_cast<int>(std::lround(params_.coarse_yaw_range / params_.coarse_yaw_step));
-  const int nt = static_cast<int>(std::lround(params_.coarse_range / params_.coarse_step));
-  for (int iy = -ny; iy <= ny; ++iy) {
-    const Eigen::Matrix3d rz =
-        Eigen::AngleAxisd(iy * params_.coarse_yaw_step, Eigen::Vector3d::UnitZ())
-            .toRotationMatrix();
-    for (int ix = -nt; ix <= nt; ++ix) {
-      for (int jy = -nt; jy <= nt; ++jy) {
-        Eigen::Isometry3d cand = Eigen::Isometry3d::Identity();
-        cand.linear() = rz * guess.linear();
-        cand.translation() =
-            c + Eigen::Vector3d(ix * params_.coarse_step, jy * params_.coarse_step, 0.0);
-        const Eigen::Isometry3f cf = cand.cast<float>();
-        int score = 0;
-        for (std::size_t k = 0; k < total; k += stride) {
-          const QueryPoint& qp = coarse_query_[k];
-          (qp.plane ? submap_planes_ : submap_edges_)
-              .nearest(cf * qp.p, 1, params_.coarse_inlier_dist, nb);
-          score += nb.count;
-        }
-        // Ties keep the candidate closest to the guess (searched first at |shift| = 0 only if
-        // strictly better elsewhere): prefer smaller shifts deterministically.
-        if (score > best_score) {
-          best_score = score;
-          best = cand;
+  const auto search = [&](const Eigen::Isometry3d& centre, int ny, double yaw_step, int nt,
+                          double step, float inlier_dist) {
+    int best_score = -1;
+    Eigen::Isometry3d found = centre;
+    for (int iy = -ny; iy <= ny; ++iy) {
+      const Eigen::Matrix3d rz =
+          Eigen::AngleAxisd(iy * yaw_step, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      for (int ix = -nt; ix <= nt; ++ix) {
+        for (int jy = -nt; jy <= nt; ++jy) {
+          Eigen::Isometry3d cand = Eigen::Isometry3d::Identity();
+          cand.linear() = rz * centre.linear();
+          cand.translation() =
+              centre.translation() + Eigen::Vector3d(ix * step, jy * step, 0.0);
+          const int s = score(cand, inlier_dist);
+          if (s > best_score) {
+            best_score = s;
+            found = cand;
+          }
         }
       }
     }
-  }
+    return found;
+  };
+  const double coarse_yaw = 2.0 * params_.coarse_yaw_step;
+  const double coarse_step = 2.0 * params_.coarse_step;
+  best = search(guess, static_cast<int>(std::lround(params_.coarse_yaw_range / coarse_yaw)),
+                coarse_yaw, static_cast<int>(std::lround(params_.coarse_range / coarse_step)),
+                coarse_step, 2.0F * params_.coarse_inlier_dist);
+  best = search(best, 2, params_.coarse_yaw_step, 2, params_.coarse_step,
+                params_.coarse_inlier_dist);
   return best;
 }
 

@@ -1,6 +1,7 @@
 // Loop closure for the mapping module (optional by config): when the vehicle comes back within
 // `search_radius` of a keyframe older than `min_age`, the current keyframe is registered against
-// a submap of that old place (coarse grid search over x, y, yaw, then scan-to-map refinement);
+// a submap of that old place (coarse-to-fine grid search over x, y, yaw, then scan-to-map
+// refinement);
 // an accepted loop is corrected over the keyframe chain in proportion to the distance travelled,
 // which is the least-squares solution of a single-loop pose chain with uniform per-metre noise.
 #pragma once
@@ -70,6 +71,8 @@ class LoopCloser {
   [[nodiscard]] std::optional<std::uint32_t> find_candidate(const KeyframeStore& store) const;
   void build_submap(const KeyframeStore& store, std::uint32_t candidate);
   Eigen::Isometry3d coarse_search(const KeyframeStore& store, std::uint32_t current);
+  /// Query points of the coarse search within inlier_dist of the submap at pose `cand`.
+  int score(const Eigen::Isometry3d& cand, float inlier_dist);
 
   struct QueryPoint {
     Eigen::Vector3f p;
@@ -81,6 +84,11 @@ class LoopCloser {
   VoxelMap submap_edges_;
   VoxelMap submap_planes_;
   std::vector<QueryPoint> coarse_query_;
+  std::vector<Eigen::Vector3f> edge_query_;   ///< the strided coarse query points, by map
+  std::vector<Eigen::Vector3f> plane_query_;
+  std::vector<Eigen::Vector3f> query_world_;  ///< both, transformed by one candidate
+  std::size_t n_edge_query_ = 0;
+  std::size_t n_plane_query_ = 0;
   TimeNs last_attempt_ = 0;
   std::uint64_t attempts_ = 0;
   std::uint64_t closures_ = 0;
