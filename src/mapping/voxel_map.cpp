@@ -50,9 +50,9 @@ std::uint32_t next_pow2(std::uint32_t v) {
 VoxelMap::VoxelMap(const VoxelMapParams& params)
     : params_(params),
       inv_size_(1.0F / params.voxel_size),
-      keys_(params.max_voxels),
+      keys_(new Key[params.max_voxels]),  // default-initialised: untouched until used
       counts_(params.max_voxels, 0),
-      pts_(params.max_voxels),
+      pts_(new VoxelPoints[params.max_voxels]),
       slots_(next_pow2(params.max_voxels * 2U)),
       slot_mask_(next_pow2(params.max_voxels * 2U) - 1U) {
   free_list_.reserve(params.max_voxels);

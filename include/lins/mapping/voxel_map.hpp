@@ -7,6 +7,7 @@
 #include <array>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -86,6 +87,7 @@ class VoxelMap {
   template <typename F>
   void for_each_point(F&& f) const {
     for (std::uint32_t v = 0; v < counts_.size(); ++v) {
+      if (counts_[v] == 0) continue;
       const VoxelPoints& pts = pts_[v];
       for (int i = 0; i < counts_[v]; ++i) {
         const auto j = static_cast<std::size_t>(i);
@@ -143,10 +145,13 @@ class VoxelMap {
 
   VoxelMapParams params_;
   float inv_size_;
-  // The voxel pool, structure of arrays: eviction sweeps keys and counts only.
-  std::vector<Key> keys_;
+  // The voxel pool, structure of arrays: eviction sweeps keys and counts only. Keys and points
+  // are allocated once and left uninitialised (written when a voxel is taken, read only while
+  // its count is > 0): pages of voxels never used are never touched, so a pool sized for the
+  // worst case (the map export's) is resident only as far as it is used.
+  std::unique_ptr<Key[]> keys_;
   std::vector<std::int32_t> counts_;  ///< 0: the voxel is free
-  std::vector<VoxelPoints> pts_;
+  std::unique_ptr<VoxelPoints[]> pts_;
   std::vector<std::uint32_t> free_list_;
   std::vector<Slot> slots_;
   std::uint32_t slot_mask_;
