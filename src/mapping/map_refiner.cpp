@@ -54,8 +54,9 @@ std::uint64_t MapRefiner::save_map(const std::filesystem::path& path, float voxe
   std::uint64_t total = 0;
   for (std::uint32_t i = 0; i < store_.size(); ++i)
     total += store_.edges(i).size() + store_.planes(i).size();
-  VoxelMap map(
-      {voxel * 4.0F, voxel, static_cast<std::uint32_t>(std::max<std::uint64_t>(total / 4, 16))});
+  // Sized for the worst case and used once: resident only as far as it is filled.
+  VoxelMap map({voxel * 4.0F, voxel,
+                static_cast<std::uint32_t>(std::max<std::uint64_t>(total / 4, 16)), false});
   for (std::uint32_t i = 0; i < store_.size(); ++i) {
     const Eigen::Isometry3f t = store_.at(i).pose.cast<float>();
     for (const auto& p : store_.edges(i)) map.insert(t * p);

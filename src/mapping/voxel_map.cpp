@@ -50,11 +50,15 @@ std::uint32_t next_pow2(std::uint32_t v) {
 VoxelMap::VoxelMap(const VoxelMapParams& params)
     : params_(params),
       inv_size_(1.0F / params.voxel_size),
-      keys_(new Key[params.max_voxels]),  // default-initialised: untouched until used
+      keys_(new Key[params.max_voxels]),  // default-initialised: untouched
       counts_(params.max_voxels, 0),
       pts_(new VoxelPoints[params.max_voxels]),
       slots_(next_pow2(params.max_voxels * 2U)),
       slot_mask_(next_pow2(params.max_voxels * 2U) - 1U) {
+  if (params.resident) {
+    std::memset(static_cast<void*>(keys_.get()), 0, sizeof(Key) * params.max_voxels);
+    std::memset(static_cast<void*>(pts_.get()), 0, sizeof(VoxelPoints) * params.max_voxels);
+  }
   free_list_.reserve(params.max_voxels);
   for (std::uint32_t i = params.max_voxels; i > 0; --i) free_list_.push_back(i - 1);
 }

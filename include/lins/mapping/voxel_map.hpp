@@ -17,6 +17,10 @@ struct VoxelMapParams {
   float voxel_size = 1.0F;         ///< m, edge of a cubic voxel
   float min_point_spacing = 0.2F;  ///< m, a new point closer than this to a stored one is not added
   std::uint32_t max_voxels = 200'000;  ///< voxels the pool holds
+  /// true: the whole pool is written at construction, so it is resident from the start (flat
+  /// RSS, no page faults later); false: pool pages become resident as voxels are first used
+  /// (for a pool sized for the worst case and used once, as the map export's).
+  bool resident = true;
 };
 
 /// Up to K nearest neighbours of a query (sorted by distance, nearest first).
@@ -146,9 +150,9 @@ class VoxelMap {
   VoxelMapParams params_;
   float inv_size_;
   // The voxel pool, structure of arrays: eviction sweeps keys and counts only. Keys and points
-  // are allocated once and left uninitialised (written when a voxel is taken, read only while
-  // its count is > 0): pages of voxels never used are never touched, so a pool sized for the
-  // worst case (the map export's) is resident only as far as it is used.
+  // are written when a voxel is taken and read only while its count is > 0, so they need no
+  // initial value: with `resident` false they are left untouched, and pages of voxels never
+  // used are never resident.
   std::unique_ptr<Key[]> keys_;
   std::vector<std::int32_t> counts_;  ///< 0: the voxel is free
   std::unique_ptr<VoxelPoints[]> pts_;
