@@ -24,6 +24,12 @@ extern "C" void on_stop_signal(int /*sig*/) {
   g_stop.store(true, std::memory_order_release);
 }
 
+std::atomic<bool> g_save{false};  ///< SIGUSR1: save the map now (the mapping thread does it)
+
+extern "C" void on_save_signal(int /*sig*/) {
+  g_save.store(true, std::memory_order_release);
+}
+
 TimeNs steady_now() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
              std::chrono::steady_clock::now().time_since_epoch())
@@ -117,6 +123,7 @@ bool save_map(const EstimationChain& chain, const std::filesystem::path& path) {
 int run_live(const CliOptions& o, const Config& c) {
   std::signal(SIGTERM, on_stop_signal);
   std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGUSR1, on_save_signal);
   pipeline::SystemdNotifier notifier;
   pipeline::PosePublisher publisher(publisher_config(c.output));
   io::UdpSource lidar(udp_options(c.lidar, c.lidar.port));
@@ -144,6 +151,14 @@ int run_live(const CliOptions& o, const Config& c) {
   if (const char* d = std::getenv("STATE_DIRECTORY")) state_dir = d;
   if (state_dir.empty()) spdlog::info("linsd: no STATE_DIRECTORY: the map is not saved at exit");
   bool saved = true;
+  po.save_request = &g_save;
+  po.on_save_request = [&state_dir](const EstimationChain& chain) {
+    if (state_dir.empty()) {
+      spdlog::warn("linsd: map save requested (SIGUSR1), but there is no STATE_DIRECTORY");
+      return;
+    }
+    (void)save_map(chain, state_dir / "map.pcd");
+  };
   run_threaded_pipeline(c, po, lidar, imu, sinks, g_stop, stats,
                         [&state_dir, &saved](const EstimationChain& chain) {
                           if (!state_dir.empty()) saved = save_map(chain, state_dir / "map.pcd");

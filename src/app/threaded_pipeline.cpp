@@ -247,6 +247,10 @@ class Pipeline {
     apply_rt("lins-mapping", opt_.realtime.mapping);
     for (;;) {
       if (depth_report_due_.exchange(false, std::memory_order_acq_rel)) report_depths();
+      if (opt_.save_request != nullptr && opt_.on_save_request &&
+          opt_.save_request->exchange(false, std::memory_order_acq_rel)) {
+        opt_.on_save_request(chain_);  // allocates and writes a file: on request only
+      }
       std::uint16_t j = 0;
       if (to_mapping_.pop_wait(j, 20ms)) {
         const mapping::MappingOutput m = chain_.process_mapping(jobs_[j]);

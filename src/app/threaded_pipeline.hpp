@@ -48,6 +48,10 @@ struct PipelineOptions {
   /// Called on the estimator thread after each scan with the number of scans so far
   /// (instrumentation, e.g. the steady-state allocation test).
   std::function<void(std::uint64_t)> on_scan_processed;
+  /// Live: when *save_request becomes true (SIGUSR1), the mapping thread clears it and calls
+  /// on_save_request between two mapping jobs (the refiner is not in use then).
+  std::atomic<bool>* save_request = nullptr;
+  std::function<void(const EstimationChain&)> on_save_request;
 };
 
 /// Runs the pipeline until both sources end (replay) or `stop` becomes true (live).

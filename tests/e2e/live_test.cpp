@@ -238,6 +238,17 @@ TEST(LiveDaemon, PosePerImuSampleMatchesReplayAndStopsCleanly) {
 
   ASSERT_EQ(sim.wait(std::chrono::seconds(kDriveSeconds + 60)), 0) << slurp(dir / "sim.log");
   std::this_thread::sleep_for(1s);  // the last samples through the output stage
+  // The map on request, while running: SIGUSR1 -> $STATE_DIRECTORY/map.pcd.
+  EXPECT_FALSE(fs::exists(dir / "state" / "map.pcd"));
+  linsd.signal(SIGUSR1);
+  const auto save_deadline = Clock::now() + 10s;
+  while (!fs::exists(dir / "state" / "map.pcd") && Clock::now() < save_deadline)
+    std::this_thread::sleep_for(20ms);
+  EXPECT_TRUE(fs::exists(dir / "state" / "map.pcd")) << "SIGUSR1 did not save the map";
+  const auto saved_on_request = fs::exists(dir / "state" / "map.pcd")
+                                    ? fs::file_size(dir / "state" / "map.pcd")
+                                    : std::uintmax_t{0};
+  EXPECT_GT(saved_on_request, 100U);
   const auto term = Clock::now();
   linsd.signal(SIGTERM);
   const int linsd_rc = linsd.wait(10s);
@@ -252,6 +263,13 @@ TEST(LiveDaemon, PosePerImuSampleMatchesReplayAndStopsCleanly) {
   ASSERT_TRUE(fs::exists(dir / "state" / "map.pcd")) << log;
   EXPECT_NE(slurp(dir / "state" / "map.pcd").find("\nPOINTS "), std::string::npos);
   EXPECT_NE(log.find("xsens: device configured"), std::string::npos) << log;
+  // Saved twice: on SIGUSR1 and at the stop.
+  std::size_t saves = 0;
+  for (auto at = log.find("linsd: saved "); at != std::string::npos;
+       at = log.find("linsd: saved ", at + 1)) {
+    ++saves;
+  }
+  EXPECT_EQ(saves, 2U) << log;
 
   // The deterministic replay of exactly what was sent.
   Child replay({LINSD_EXE, "replay", "-c", (dir / "rec" / "config.yaml").string(), "--lidar",
