@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdlib>
+#include <utility>
 
 #include "lins/estimator/feature_extractor.hpp"
 
@@ -104,9 +105,14 @@ void FeatureExtractor::select_ring(std::uint32_t ring, std::span<const LidarPoin
 
 void FeatureExtractor::select_sector(std::int32_t sp, std::int32_t ep,
                                      std::span<const LidarPoint> points, FeatureSet& out) {
-  // Keys: float bits (monotonic for c >= 0) << 32 | index. Only edge candidates
-  // (c > edge_threshold, not ground) are sorted in full; for the flat ones a partial sort of
-  // the few lowest is enough (each pick suppresses at most 10 neighbours).
+  // Keys: float bits (monotonic for c >= 0) << 32 | index, so that a larger key is a larger
+  // curvature and, on a tie, a larger index. LOAM visits the candidates sorted by curvature and
+  // skips the ones already picked (suppressed by an earlier pick); because picks only ever add
+  // to `picked`, the next one it takes is always the extreme key among the candidates not yet
+  // picked. Selecting that extreme again after each pick gives the same features without a
+  // sort, whose data-dependent branches mispredict on every other comparison: the scans below
+  // are straight compare-and-select loops over a few dozen keys, and there are at most
+  // max_less_sharp (edges) and max_flat (planes) of them per sector.
   const float* const curv = curvature_.data();
   const std::uint8_t* const seg_ground = seg_ground_.data();
   const std::int32_t* const seg_point = seg_point_.data();
@@ -123,46 +129,70 @@ void FeatureExtractor::select_sector(std::int32_t sp, std::int32_t ep,
     const std::uint64_t key =
         (static_cast<std::uint64_t>(std::bit_cast<std::uint32_t>(c)) << 32) |
         static_cast<std::uint32_t>(k);
-    // Branch-free appends: the key is written either way, the count moves only when it counts.
+    // Branch-free appends, in index order: the key is written either way, the count moves only
+    // when it counts.
     edge_keys[n_edge] = key;
-    n_edge += static_cast<std::size_t>(c > edge_threshold && seg_ground[k] == 0);
+    n_edge += static_cast<std::size_t>((c > edge_threshold) & (seg_ground[k] == 0));
     flat_keys[n_flat] = key;
     n_flat += static_cast<std::size_t>(c < surf_threshold);
   }
-  std::sort(edge_keys, edge_keys + n_edge);
-  std::uint32_t edges = 0;
-  for (std::size_t j = n_edge; j-- > 0;) {
-    const std::int32_t k = idx(edge_keys[j]);
-    if (picked[k] != 0) continue;
-    ++edges;
+  // A candidate that is (or becomes) picked gets the key that never wins: 0 for the edges
+  // (their curvature is > edge_threshold >= 0, so their keys are > 0), ~0 for the planes; as
+  // masks, so that no branch depends on the data. After a pick, only the candidates within 5
+  // positions of it can have been suppressed: the keys are in index order and
+  // suppress_neighbours() reaches 5 indices either side.
+  const auto picked_mask = [picked, idx](std::uint64_t key) {
+    return std::uint64_t{0} - static_cast<std::uint64_t>(picked[idx(key)] != 0);
+  };
+  const auto retire_edges = [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t i = lo; i < hi; ++i) edge_keys[i] &= ~picked_mask(edge_keys[i]);
+  };
+  const auto retire_flats = [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t i = lo; i < hi; ++i) flat_keys[i] |= picked_mask(flat_keys[i]);
+  };
+  const auto near = [](std::size_t j, std::size_t n) {
+    return std::pair<std::size_t, std::size_t>{j >= 5 ? j - 5 : 0, std::min(n, j + 6)};
+  };
+  retire_edges(0, n_edge);
+  for (std::uint32_t edges = 1; edges <= params_.max_less_sharp; ++edges) {
+    std::uint64_t best = 0;
+    std::size_t best_j = 0;
+    for (std::size_t j = 0; j < n_edge; ++j) {
+      const bool better = edge_keys[j] > best;
+      best = better ? edge_keys[j] : best;
+      best_j = better ? j : best_j;
+    }
+    if (best == 0) break;  // no candidate left
+    const std::int32_t k = idx(best);
     const FeaturePoint f = to_feature(points[static_cast<std::size_t>(seg_point[k])]);
     if (edges <= params_.max_sharp) {
       kind[k] = 2;
       out.sharp.push_back(f);
-      out.less_sharp.push_back(f);
-    } else if (edges <= params_.max_less_sharp) {
-      kind[k] = 1;
-      out.less_sharp.push_back(f);
     } else {
-      break;
+      kind[k] = 1;
     }
+    out.less_sharp.push_back(f);
     suppress_neighbours(k);
+    const auto [lo, hi] = near(best_j, n_edge);
+    retire_edges(lo, hi);
   }
-  std::size_t sorted = std::min<std::size_t>(n_flat, 11 * params_.max_flat + 16);
-  if (sorted < n_flat) std::nth_element(flat_keys, flat_keys + sorted, flat_keys + n_flat);
-  std::sort(flat_keys, flat_keys + sorted);
-  std::uint32_t flats = 0;
-  for (std::size_t j = 0; j < n_flat && flats < params_.max_flat; ++j) {
-    if (j == sorted) {  // rare: many picked points, sort the rest too
-      std::sort(flat_keys + sorted, flat_keys + n_flat);
-      sorted = n_flat;
+  constexpr std::uint64_t kNever = ~std::uint64_t{0};
+  retire_flats(0, n_flat);
+  for (std::uint32_t flats = 0; flats < params_.max_flat; ++flats) {
+    std::uint64_t best = kNever;
+    std::size_t best_j = 0;
+    for (std::size_t j = 0; j < n_flat; ++j) {
+      const bool better = flat_keys[j] < best;
+      best = better ? flat_keys[j] : best;
+      best_j = better ? j : best_j;
     }
-    const std::int32_t k = idx(flat_keys[j]);
-    if (picked[k] != 0) continue;
-    ++flats;
+    if (best == kNever) break;
+    const std::int32_t k = idx(best);
     kind[k] = -1;
     out.flat.push_back(to_feature(points[static_cast<std::size_t>(seg_point[k])]));
     suppress_neighbours(k);
+    const auto [lo, hi] = near(best_j, n_flat);
+    retire_flats(lo, hi);
   }
   // The rest of the sector (not sharp / less sharp) is less flat; downsampled per ring.
   std::int32_t* const less_flat = less_flat_.data();
