@@ -2,21 +2,6 @@
 
 namespace lins::estimator {
 
-void VoxelDownsampler::append_centroid(const Sums& s, std::uint8_t ring,
-                                       FixedVector<FeaturePoint>& out) noexcept {
-  const float inv_n = 1.F / static_cast<float>(s.n);
-  FeaturePoint f;
-  f.x = s.x * inv_n;
-  f.y = s.y * inv_n;
-  f.z = s.z * inv_n;
-  f.intensity = s.intensity * inv_n;
-  // The integer mean truncated toward zero, through double: exact while |sum| < 2^53 (runs of
-  // fewer than 2^22 points), and a double division is several times faster than an int64 one.
-  f.time_ns = static_cast<std::int32_t>(static_cast<double>(s.time_ns) / static_cast<double>(s.n));
-  f.ring = ring;
-  out.push_back(f);
-}
-
 void VoxelDownsampler::downsample(std::span<const FeaturePoint> in, float voxel,
                                   FixedVector<FeaturePoint>& out) {
   out.clear();

@@ -32,7 +32,7 @@ class VoxelDownsampler {
     for (std::size_t i = 0; i < n; ++i) {
       const auto& p = point_at(i);
       const Key k = key_of(p, inv);
-      if (!(k == current)) {
+      if (k.differs(current)) {
         append_centroid(sums, ring, out);
         sums = Sums{};
         current = k;
@@ -50,7 +50,10 @@ class VoxelDownsampler {
  private:
   struct Key {
     std::int32_t x, y, z;
-    bool operator==(const Key&) const = default;
+    /// One test instead of three (a run boundary is data-dependent: one mispredict, not three).
+    [[nodiscard]] bool differs(const Key& o) const noexcept {
+      return ((x ^ o.x) | (y ^ o.y) | (z ^ o.z)) != 0;
+    }
   };
   struct Sums {
     float x = 0.F, y = 0.F, z = 0.F, intensity = 0.F;
@@ -69,7 +72,21 @@ class VoxelDownsampler {
     return Key{floor_to_int(p.x * inv), floor_to_int(p.y * inv), floor_to_int(p.z * inv)};
   }
   static void append_centroid(const Sums& s, std::uint8_t ring,
-                              FixedVector<FeaturePoint>& out) noexcept;
+                              FixedVector<FeaturePoint>& out) noexcept {
+    const float inv_n = 1.F / static_cast<float>(s.n);
+    FeaturePoint f;
+    f.x = s.x * inv_n;
+    f.y = s.y * inv_n;
+    f.z = s.z * inv_n;
+    f.intensity = s.intensity * inv_n;
+    // The integer mean truncated toward zero, through double: exact while |sum| < 2^53 (runs
+    // of fewer than 2^22 points), and a double division is several times faster than an int64
+    // one.
+    f.time_ns =
+        static_cast<std::int32_t>(static_cast<double>(s.time_ns) / static_cast<double>(s.n));
+    f.ring = ring;
+    out.push_back(f);
+  }
 };
 
 }  // namespace lins::estimator
