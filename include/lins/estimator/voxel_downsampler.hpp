@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <span>
 
 #include "lins/estimator/feature_types.hpp"
@@ -25,21 +26,24 @@ class VoxelDownsampler {
   static void append_ring_runs(std::size_t n, PointAt&& point_at, float voxel,
                                FixedVector<FeaturePoint>& out) noexcept {
     if (n == 0) return;
+    // x, y, z (and a fourth float, ignored) in one 4-lane register: one multiply, one floor and
+    // one comparison per point for the three voxel indices. Lane-wise float arithmetic, so the
+    // indices and sums are the scalar ones, bit for bit.
     const float inv = 1.F / voxel;
+    const Float4 scale = {inv, inv, inv, 0.F};
     const std::uint8_t ring = point_at(std::size_t{0}).ring;
-    Key current = key_of(point_at(std::size_t{0}), inv);
+    Int4 current = key_of(load_xyz(point_at(std::size_t{0})), scale);
     Sums sums;
     for (std::size_t i = 0; i < n; ++i) {
       const auto& p = point_at(i);
-      const Key k = key_of(p, inv);
-      if (k.differs(current)) {
+      const Float4 xyz = load_xyz(p);
+      const Int4 k = key_of(xyz, scale);
+      if (differs(k, current)) {
         append_centroid(sums, ring, out);
         sums = Sums{};
         current = k;
       }
-      sums.x += p.x;
-      sums.y += p.y;
-      sums.z += p.z;
+      sums.xyz += xyz;
       sums.intensity += p.intensity;
       sums.time_ns += p.time_ns;
       ++sums.n;
@@ -48,36 +52,44 @@ class VoxelDownsampler {
   }
 
  private:
-  struct Key {
-    std::int32_t x, y, z;
-    /// One test instead of three (a run boundary is data-dependent: one mispredict, not three).
-    [[nodiscard]] bool differs(const Key& o) const noexcept {
-      return ((x ^ o.x) | (y ^ o.y) | (z ^ o.z)) != 0;
-    }
-  };
+  using Float4 = float __attribute__((vector_size(16)));
+  using Int4 = std::int32_t __attribute__((vector_size(16)));
+  using Word2 = std::uint64_t __attribute__((vector_size(16)));
+
   struct Sums {
-    float x = 0.F, y = 0.F, z = 0.F, intensity = 0.F;
+    Float4 xyz = {0.F, 0.F, 0.F, 0.F};  ///< lane 3 unused
+    float intensity = 0.F;
     std::int64_t time_ns = 0;
     std::uint32_t n = 0;
   };
 
-  /// floor(v) as an integer without the libm call (exact for |v| < 2^31: the truncation is
-  /// moved down by one when it rounded a negative non-integer up).
-  static std::int32_t floor_to_int(float v) noexcept {
-    const auto t = static_cast<std::int32_t>(v);
-    return v < static_cast<float>(t) ? t - 1 : t;
-  }
+  /// The point's first four floats (x, y, z and the next member, which `scale` zeroes).
   template <typename Point>
-  static Key key_of(const Point& p, float inv) noexcept {
-    return Key{floor_to_int(p.x * inv), floor_to_int(p.y * inv), floor_to_int(p.z * inv)};
+  static Float4 load_xyz(const Point& p) noexcept {
+    static_assert(offsetof(Point, x) == 0 && offsetof(Point, y) == 4 && offsetof(Point, z) == 8 &&
+                  sizeof(Point) >= 16);
+    Float4 v;
+    std::memcpy(&v, &p, sizeof v);
+    return v;
+  }
+  /// floor(xyz * scale) per lane as integers, without the libm call (exact for |v| < 2^31: the
+  /// truncation is moved down by one where it rounded a negative non-integer up).
+  static Int4 key_of(Float4 xyz, Float4 scale) noexcept {
+    const Float4 v = xyz * scale;
+    const Int4 t = __builtin_convertvector(v, Int4);
+    return t + (v < __builtin_convertvector(t, Float4));  // a true lane is -1
+  }
+  static bool differs(Int4 a, Int4 b) noexcept {
+    const auto d = reinterpret_cast<Word2>(a ^ b);
+    return (d[0] | d[1]) != 0;
   }
   static void append_centroid(const Sums& s, std::uint8_t ring,
                               FixedVector<FeaturePoint>& out) noexcept {
     const float inv_n = 1.F / static_cast<float>(s.n);
     FeaturePoint f;
-    f.x = s.x * inv_n;
-    f.y = s.y * inv_n;
-    f.z = s.z * inv_n;
+    f.x = s.xyz[0] * inv_n;
+    f.y = s.xyz[1] * inv_n;
+    f.z = s.xyz[2] * inv_n;
     f.intensity = s.intensity * inv_n;
     // The integer mean truncated toward zero, through double: exact while |sum| < 2^53 (runs
     // of fewer than 2^22 points), and a double division is several times faster than an int64
