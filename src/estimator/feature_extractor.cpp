@@ -90,7 +90,7 @@ std::size_t FeatureExtractor::max_planes() const noexcept {
 void FeatureExtractor::project(std::span<const LidarPoint> points) {
   float* const range = range_.data();
   std::int32_t* const index = index_.data();
-  std::int32_t* const label = label_.data();
+  Label* const label = label_.data();
   const std::uint32_t rows = rows_;
   const std::uint32_t cols = cols_;
   const std::size_t stride = stride_;
@@ -121,7 +121,7 @@ void FeatureExtractor::project(std::span<const LidarPoint> points) {
 void FeatureExtractor::mark_ground(std::span<const LidarPoint> points) {
   if (ground_rings_ < 2) return;
   const std::int32_t* const index = index_.data();
-  std::int32_t* const label = label_.data();
+  Label* const label = label_.data();
   const std::size_t stride = stride_;
   const float tan_slope = tan_ground_slope_;
   std::uint32_t ground = 0;

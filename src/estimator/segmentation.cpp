@@ -8,27 +8,22 @@
 namespace lins::estimator {
 
 void FeatureExtractor::segment() {
-  std::int32_t next_label = 1;
-  const std::int32_t* const label = label_.data();
+  const Label* const label = label_.data();
   for (std::uint32_t r = 0; r < rows_; ++r) {
     const std::size_t first = cell_of(r, 0);
     for (std::size_t cell = first; cell < first + cols_; ++cell) {
       if (label[cell] != kUnlabelled) continue;
-      grow_cluster(static_cast<std::uint32_t>(cell), r, next_label);
-      if (label[cell] != kOutlier) {
-        ++next_label;
-        ++stats_.clusters;
-      }
+      grow_cluster(static_cast<std::uint32_t>(cell), r);
+      stats_.clusters += label[cell] == kSegment ? 1U : 0U;
     }
   }
 }
 
-void FeatureExtractor::grow_cluster(std::uint32_t seed_cell, std::uint32_t seed_ring,
-                                    std::int32_t label) {
+void FeatureExtractor::grow_cluster(std::uint32_t seed_cell, std::uint32_t seed_ring) {
   const std::uint32_t cols = cols_;
   const std::uint32_t stride = stride_;
   const float* const range = range_.data();
-  std::int32_t* const lab = label_.data();
+  Label* const lab = label_.data();
   std::uint32_t* const queue = queue_.data();
   const float h_cos = h_cos_, h_sin_cot = h_sin_cot_;
   const float* const v_cos = v_cos_.data();
@@ -39,7 +34,7 @@ void FeatureExtractor::grow_cluster(std::uint32_t seed_cell, std::uint32_t seed_
   std::uint32_t tail = 0;
   std::uint32_t ring_mask = 0;  // rows <= LidarGeometry::kMaxRings = 32
   queue[tail++] = seed_cell | seed_ring << kRingShift;
-  lab[seed_cell] = label;
+  lab[seed_cell] = kSegment;
   // beta = atan2(d2 sin a, d1 - d2 cos a) > theta, without trigonometry per pair. The guard
   // rows and columns are never kUnlabelled, so an out-of-image entry is never queued.
   const auto visit = [&](std::uint32_t entry, float d_here, float cos_a, float sin_cot) {
@@ -49,7 +44,7 @@ void FeatureExtractor::grow_cluster(std::uint32_t seed_cell, std::uint32_t seed_
     const float d1 = std::max(d_here, d_there);
     const float d2 = std::min(d_here, d_there);
     if (d1 - d2 * cos_a < d2 * sin_cot) {
-      lab[ncell] = label;
+      lab[ncell] = kSegment;
       queue[tail++] = entry;
     }
   };
@@ -80,7 +75,7 @@ void FeatureExtractor::build_segmented_cloud() {
   const std::uint32_t cols = cols_;
   const float* const range = range_.data();
   const std::int32_t* const index = index_.data();
-  const std::int32_t* const label = label_.data();
+  const Label* const label = label_.data();
   const std::uint8_t* const ground_kept = ground_kept_.data();
   float* const seg_range = seg_range_.data();
   std::int32_t* const seg_point = seg_point_.data();
@@ -92,12 +87,10 @@ void FeatureExtractor::build_segmented_cloud() {
     const std::size_t first = cell_of(r, 0);
     for (std::uint32_t c = 0; c < cols; ++c) {
       const std::size_t cell = first + c;
-      const std::int32_t lab = label[cell];
+      const Label lab = label[cell];
       const bool is_ground = lab == kGround;
       // Accepted segments, and the ground subsampled by column (ground_kept_).
-      const bool segment = static_cast<std::uint32_t>(lab - 1) <
-                           static_cast<std::uint32_t>(kOutlier - 1);  // 0 < lab < kOutlier
-      const bool keep = is_ground ? ground_kept[c] != 0 : segment;
+      const bool keep = is_ground ? ground_kept[c] != 0 : lab == kSegment;
       // Branch-free append: the slot is written either way, the count moves only when kept.
       seg_range[n] = range[cell];
       seg_point[n] = index[cell];

@@ -41,13 +41,17 @@ class FeatureExtractor {
   [[nodiscard]] std::size_t max_planes() const noexcept;
 
  private:
-  // Cell labels. Every non-negative value is a segment (or kUnlabelled); the guard cells
-  // around the image are never kUnlabelled, so the BFS needs no bounds tests.
-  static constexpr std::int32_t kUnlabelled = 0;
-  static constexpr std::int32_t kNoSegment = -1;  ///< empty cell (and the guard rows)
-  static constexpr std::int32_t kGround = -2;
-  static constexpr std::int32_t kWrap = -3;  ///< guard columns: the neighbour is across the seam
-  static constexpr std::int32_t kOutlier = 0x7FFFFFFF;
+  // Cell labels, one byte a cell so that the whole label image stays in L1 during the BFS
+  // (16 x 1808 cells: 29 KiB). Clusters are not numbered: nothing downstream asks which
+  // cluster a point is in, only whether it is in an accepted one. The guard cells around the
+  // image are never kUnlabelled, so the BFS needs no bounds tests.
+  using Label = std::int8_t;
+  static constexpr Label kUnlabelled = 0;
+  static constexpr Label kSegment = 1;  ///< in an accepted cluster (or in the one being grown)
+  static constexpr Label kOutlier = 2;  ///< in a dropped (small) cluster
+  static constexpr Label kNoSegment = -1;  ///< empty cell (and the guard rows)
+  static constexpr Label kGround = -2;
+  static constexpr Label kWrap = -3;  ///< guard columns: the neighbour is across the seam
   /// BFS queue entries: padded cell index | ring << kRingShift.
   static constexpr std::uint32_t kRingShift = 27;
   static constexpr std::uint32_t kCellMask = (1U << kRingShift) - 1;
@@ -59,7 +63,7 @@ class FeatureExtractor {
   void project(std::span<const LidarPoint> points);
   void mark_ground(std::span<const LidarPoint> points);
   void segment();
-  void grow_cluster(std::uint32_t seed_cell, std::uint32_t seed_ring, std::int32_t label);
+  void grow_cluster(std::uint32_t seed_cell, std::uint32_t seed_ring);
   void build_segmented_cloud();
   void compute_curvature();
   void reject_unreliable();
@@ -88,7 +92,7 @@ class FeatureExtractor {
   // (r, c) is at cell_of(r, c). range_ / index_ are valid where label_ is not kNoSegment.
   std::vector<float> range_;
   std::vector<std::int32_t> index_;
-  std::vector<std::int32_t> label_;
+  std::vector<Label> label_;
   std::vector<std::uint32_t> queue_;
 
   // Segmented cloud (structure of arrays, ring by ring) and per-point feature bookkeeping.
