@@ -2,19 +2,27 @@
 // criterion, small clusters dropped, then the segmented cloud ordered ring by ring.
 #include <algorithm>
 #include <bit>
+#include <cstring>
 
 #include "lins/estimator/feature_extractor.hpp"
 
 namespace lins::estimator {
 
 void FeatureExtractor::segment() {
+  // Seeds in row-major order: the next unlabelled cell, found by memchr (labels are bytes and
+  // kUnlabelled is 0; most cells are labelled by the time the scan reaches them).
+  static_assert(sizeof(Label) == 1 && kUnlabelled == 0);
   const Label* const label = label_.data();
   for (std::uint32_t r = 0; r < rows_; ++r) {
-    const std::size_t first = cell_of(r, 0);
-    for (std::size_t cell = first; cell < first + cols_; ++cell) {
-      if (label[cell] != kUnlabelled) continue;
-      grow_cluster(static_cast<std::uint32_t>(cell), r);
-      stats_.clusters += label[cell] == kSegment ? 1U : 0U;
+    const Label* p = label + cell_of(r, 0);
+    const Label* const end = p + cols_;
+    while (p < end) {
+      p = static_cast<const Label*>(std::memchr(p, 0, static_cast<std::size_t>(end - p)));
+      if (p == nullptr) break;
+      const auto cell = static_cast<std::uint32_t>(p - label);
+      grow_cluster(cell, r);
+      stats_.clusters += *p == kSegment ? 1U : 0U;
+      ++p;
     }
   }
 }
