@@ -136,9 +136,11 @@ void FeatureExtractor::select_sector(std::int32_t sp, std::int32_t ep,
     flat_keys[n_flat] = key;
     n_flat += static_cast<std::size_t>(c < surf_threshold);
   }
-  // A candidate that is (or becomes) picked gets the key that never wins: 0 for the edges
-  // (their curvature is > edge_threshold >= 0, so their keys are > 0), ~0 for the planes; as
-  // masks, so that no branch depends on the data. After a pick, only the candidates within 5
+  // A candidate that is (or becomes) picked gets a key that never wins: 0 for the edges (their
+  // curvature is > edge_threshold >= 0, so their keys are > 0; index 0 stays a valid cell), and
+  // for the planes curvature bits of all ones (above any finite curvature) with the index kept,
+  // so that re-testing a retired key reads a valid cell; as masks, so that no branch depends
+  // on the data. After a pick, only the candidates within 5
   // positions of it can have been suppressed: the keys are in index order and
   // suppress_neighbours() reaches 5 indices either side.
   const auto picked_mask = [picked, idx](std::uint64_t key) {
@@ -148,7 +150,7 @@ void FeatureExtractor::select_sector(std::int32_t sp, std::int32_t ep,
     for (std::size_t i = lo; i < hi; ++i) edge_keys[i] &= ~picked_mask(edge_keys[i]);
   };
   const auto retire_flats = [&](std::size_t lo, std::size_t hi) {
-    for (std::size_t i = lo; i < hi; ++i) flat_keys[i] |= picked_mask(flat_keys[i]);
+    for (std::size_t i = lo; i < hi; ++i) flat_keys[i] |= picked_mask(flat_keys[i]) << 32;
   };
   const auto near = [](std::size_t j, std::size_t n) {
     return std::pair<std::size_t, std::size_t>{j >= 5 ? j - 5 : 0, std::min(n, j + 6)};
@@ -176,17 +178,17 @@ void FeatureExtractor::select_sector(std::int32_t sp, std::int32_t ep,
     const auto [lo, hi] = near(best_j, n_edge);
     retire_edges(lo, hi);
   }
-  constexpr std::uint64_t kNever = ~std::uint64_t{0};
+  constexpr std::uint64_t kRetired = 0xFFFFFFFFULL << 32;
   retire_flats(0, n_flat);
   for (std::uint32_t flats = 0; flats < params_.max_flat; ++flats) {
-    std::uint64_t best = kNever;
+    std::uint64_t best = ~std::uint64_t{0};
     std::size_t best_j = 0;
     for (std::size_t j = 0; j < n_flat; ++j) {
       const bool better = flat_keys[j] < best;
       best = better ? flat_keys[j] : best;
       best_j = better ? j : best_j;
     }
-    if (best == kNever) break;
+    if ((best & kRetired) == kRetired) break;  // none left (or no candidate at all)
     const std::int32_t k = idx(best);
     kind[k] = -1;
     out.flat.push_back(to_feature(points[static_cast<std::size_t>(seg_point[k])]));
