@@ -130,16 +130,21 @@ bool VoxelMap::insert(const Eigen::Vector3f& p) {
 
 std::uint32_t VoxelMap::insert_transformed(const Eigen::Isometry3f& pose,
                                            std::span<const Eigen::Vector3f> pts) {
-  // The hash slot of the point kSlotsAhead ahead, then (once cached) the voxel of the one
-  // kVoxelsAhead ahead.
+  // Each point is transformed once, kSlotsAhead ahead of its insertion, into a small ring; its
+  // hash slot is prefetched then, and (once cached) its voxel kVoxelsAhead ahead.
+  std::array<Eigen::Vector3f, kSlotsAhead + 1> world;
+  const auto at = [&world](std::size_t j) -> Eigen::Vector3f& { return world[j % world.size()]; };
+  const std::size_t n = pts.size();
+  const auto transform = [&](std::size_t j) {
+    at(j) = pose * pts[j];
+    if (at(j).allFinite()) __builtin_prefetch(&slots_[slot_of(key_of(at(j)))]);
+  };
+  for (std::size_t j = 0; j < n && j < kSlotsAhead; ++j) transform(j);
   std::uint32_t added = 0;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    if (i + kSlotsAhead < pts.size()) {
-      const Eigen::Vector3f ahead = pose * pts[i + kSlotsAhead];
-      if (ahead.allFinite()) __builtin_prefetch(&slots_[slot_of(key_of(ahead))]);
-    }
-    if (i + kVoxelsAhead < pts.size()) {
-      const Eigen::Vector3f ahead = pose * pts[i + kVoxelsAhead];
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i + kSlotsAhead < n) transform(i + kSlotsAhead);
+    if (i + kVoxelsAhead < n) {
+      const Eigen::Vector3f& ahead = at(i + kVoxelsAhead);
       const std::uint32_t v = ahead.allFinite() ? find(key_of(ahead)) : kEmpty;
       if (v != kEmpty) {
         __builtin_prefetch(&counts_[v]);
@@ -147,7 +152,7 @@ std::uint32_t VoxelMap::insert_transformed(const Eigen::Isometry3f& pose,
         for (std::size_t off = 0; off < sizeof(VoxelPoints); off += 64) __builtin_prefetch(block + off);
       }
     }
-    if (insert(pose * pts[i])) ++added;
+    if (insert(at(i))) ++added;
   }
   return added;
 }
