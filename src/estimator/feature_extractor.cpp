@@ -75,7 +75,7 @@ FeatureExtractor::FeatureExtractor(const LidarGeometry& geometry, const FeatureP
   curvature_.assign(cells, 0.F);
   picked_.assign(cells, 0);
   kind_.assign(cells, 0);
-  sort_keys_.assign(2 * cells, 0);
+  candidate_keys_.assign(2 * cells, 0);
   less_flat_.assign(cols_, 0);
 }
 

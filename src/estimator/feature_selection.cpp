@@ -119,8 +119,8 @@ void FeatureExtractor::select_sector(std::int32_t sp, std::int32_t ep,
   const std::uint8_t* const picked = picked_.data();
   std::int8_t* const kind = kind_.data();
   const auto idx = [](std::uint64_t key) { return static_cast<std::int32_t>(key & 0xFFFFFFFFULL); };
-  std::uint64_t* const edge_keys = sort_keys_.data();
-  std::uint64_t* const flat_keys = sort_keys_.data() + sort_keys_.size() / 2;
+  std::uint64_t* const edge_keys = candidate_keys_.data();
+  std::uint64_t* const flat_keys = candidate_keys_.data() + candidate_keys_.size() / 2;
   const float edge_threshold = params_.edge_threshold;
   const float surf_threshold = params_.surf_threshold;
   std::size_t n_edge = 0, n_flat = 0;
@@ -140,9 +140,9 @@ void FeatureExtractor::select_sector(std::int32_t sp, std::int32_t ep,
   // curvature is > edge_threshold >= 0, so their keys are > 0; index 0 stays a valid cell), and
   // for the planes curvature bits of all ones (above any finite curvature) with the index kept,
   // so that re-testing a retired key reads a valid cell; as masks, so that no branch depends
-  // on the data. After a pick, only the candidates within 5
-  // positions of it can have been suppressed: the keys are in index order and
-  // suppress_neighbours() reaches 5 indices either side.
+  // on the data. After a pick, only the candidates within 5 positions of it can have been
+  // suppressed: the keys are in index order and suppress_neighbours() reaches 5 indices either
+  // side.
   const auto picked_mask = [picked, idx](std::uint64_t key) {
     return std::uint64_t{0} - static_cast<std::uint64_t>(picked[idx(key)] != 0);
   };

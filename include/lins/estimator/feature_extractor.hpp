@@ -105,7 +105,7 @@ class FeatureExtractor {
   std::vector<float> curvature_;
   std::vector<std::uint8_t> picked_;
   std::vector<std::int8_t> kind_;  ///< 2 sharp, 1 less sharp, -1 flat, 0 other
-  std::vector<std::uint64_t> sort_keys_;
+  std::vector<std::uint64_t> candidate_keys_;  ///< one sector's edge / plane keys (two halves)
   std::vector<std::int32_t> less_flat_;  ///< one ring's less-flat candidates (scan indices)
   std::size_t less_flat_size_ = 0;
 
