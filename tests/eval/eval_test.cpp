@@ -70,6 +70,25 @@ TEST(EvalMetrics, ReportsInjectedLinearDrift) {
   EXPECT_LT(r.ate_rmse_se3_m, r.end_drift_m);
 }
 
+TEST(EvalMetrics, ReportsInjectedHeightDriftSignedAndInPercent) {
+  const auto gt = make_gt();
+  const auto d = path_lengths(gt);
+  auto est = gt;
+  // Sinks by 0.3 % of distance; a horizontal error of 1 % on top must not count as height.
+  for (std::size_t i = 0; i < est.size(); ++i) {
+    est[i].p.z() -= 0.003 * d[i];
+    est[i].p.x() += 0.01 * d[i];
+  }
+  const EvalResult r = score(gt, est);
+  EXPECT_NEAR(r.end_height_drift_m, -0.003 * d.back(), 1e-9);
+  EXPECT_NEAR(r.end_height_drift_pct, 0.3, 1e-9);
+  EXPECT_NEAR(r.max_height_error_m, 0.003 * d.back(), 1e-9);
+  EXPECT_GT(r.end_drift_pct, 1.0);
+  const EvalResult same = score(gt, gt);
+  EXPECT_NEAR(same.end_height_drift_pct, 0.0, 1e-9);
+  EXPECT_NEAR(same.max_height_error_m, 0.0, 1e-9);
+}
+
 TEST(EvalMetrics, RigidRotationAndOffsetVanishAfterAnchoringAndAlignment) {
   const auto gt = make_gt();
   auto est = gt;

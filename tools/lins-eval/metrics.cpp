@@ -127,12 +127,16 @@ EvalResult evaluate(const std::vector<PosePair>& pairs) {
   // (a) anchored at the shared start pose.
   const Eigen::Isometry3d anchor = pairs.front().gt * pairs.front().est.inverse();
   for (const PosePair& p : pairs) {
-    const double e = ((anchor * p.est).translation() - p.gt.translation()).norm();
-    r.max_error_anchored_m = std::max(r.max_error_anchored_m, e);
+    const Eigen::Vector3d e = (anchor * p.est).translation() - p.gt.translation();
+    r.max_error_anchored_m = std::max(r.max_error_anchored_m, e.norm());
+    r.max_height_error_m = std::max(r.max_height_error_m, std::abs(e.z()));
   }
   const Eigen::Isometry3d end_est = anchor * pairs.back().est;
   r.end_drift_m = (end_est.translation() - pairs.back().gt.translation()).norm();
   r.end_drift_pct = r.distance_m > 0.0 ? 100.0 * r.end_drift_m / r.distance_m : 0.0;
+  r.end_height_drift_m = end_est.translation().z() - pairs.back().gt.translation().z();
+  r.end_height_drift_pct =
+      r.distance_m > 0.0 ? 100.0 * std::abs(r.end_height_drift_m) / r.distance_m : 0.0;
   const Eigen::Vector3d fwd_est = end_est.linear().col(0);
   const Eigen::Vector3d fwd_gt = pairs.back().gt.linear().col(0);
   r.end_yaw_drift_deg = std::abs(std::remainder(std::atan2(fwd_est.y(), fwd_est.x()) -

@@ -38,6 +38,9 @@ struct EvalResult {
   double end_drift_m = 0.0;  ///< anchored at the start pose
   double end_drift_pct = 0.0;
   double end_yaw_drift_deg = 0.0;  ///< anchored heading error at the end
+  double end_height_drift_m = 0.0;    ///< anchored, signed: estimate z - ground truth z at the end
+  double end_height_drift_pct = 0.0;  ///< |end_height_drift_m| in % of distance
+  double max_height_error_m = 0.0;    ///< anchored, largest |z error| over the run
   double ate_rmse_4dof_m = 0.0;
   double ate_rmse_se3_m = 0.0;
   double max_error_anchored_m = 0.0;

@@ -17,14 +17,16 @@ std::string num(double v) {
 }  // namespace
 
 void print_report(std::ostream& out, const EvalResult& r) {
-  char buf[256];
+  char buf[384];
   std::snprintf(buf, sizeof buf,
                 "poses %zu over %.2f s, %.2f m travelled\n"
                 "end-point drift   %.4f m = %.4f %% of distance (heading %.3f deg)\n"
+                "height drift      %+.4f m = %.4f %% of distance (max |z error| %.4f m)\n"
                 "ATE RMSE 4-DoF    %.4f m\nATE RMSE SE(3)    %.4f m\n"
                 "max error         %.4f m (anchored at start), %.4f m (SE(3) aligned)\n",
                 r.pairs, r.duration_s, r.distance_m, r.end_drift_m, r.end_drift_pct,
-                r.end_yaw_drift_deg, r.ate_rmse_4dof_m, r.ate_rmse_se3_m, r.max_error_anchored_m,
+                r.end_yaw_drift_deg, r.end_height_drift_m, r.end_height_drift_pct,
+                r.max_height_error_m, r.ate_rmse_4dof_m, r.ate_rmse_se3_m, r.max_error_anchored_m,
                 r.max_error_se3_m);
   out << buf;
   for (const RelativeError& e : r.relative) {
@@ -45,6 +47,9 @@ std::string to_json(const EvalResult& r) {
   s += "  \"end_drift_m\": " + num(r.end_drift_m) + ",\n";
   s += "  \"end_drift_pct\": " + num(r.end_drift_pct) + ",\n";
   s += "  \"end_yaw_drift_deg\": " + num(r.end_yaw_drift_deg) + ",\n";
+  s += "  \"end_height_drift_m\": " + num(r.end_height_drift_m) + ",\n";
+  s += "  \"end_height_drift_pct\": " + num(r.end_height_drift_pct) + ",\n";
+  s += "  \"max_height_error_m\": " + num(r.max_height_error_m) + ",\n";
   s += "  \"ate_rmse_4dof_m\": " + num(r.ate_rmse_4dof_m) + ",\n";
   s += "  \"ate_rmse_se3_m\": " + num(r.ate_rmse_se3_m) + ",\n";
   s += "  \"max_error_anchored_m\": " + num(r.max_error_anchored_m) + ",\n";
