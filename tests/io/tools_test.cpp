@@ -10,11 +10,14 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <optional>
 #include <sstream>
 #include <thread>
 
 #include "drivers/robosense/rs16_encoder.hpp"
 #include "drivers/velodyne/vlp16_encoder.hpp"
+#include "drivers/xsens/mtdata2_decoder.hpp"
+#include "drivers/xsens/xbus_framer.hpp"
 #include "lins/io/mtb_source.hpp"
 #include "lins/io/pcap_source.hpp"
 #include "lins/io/pcap_writer.hpp"
@@ -170,6 +173,64 @@ TEST(io_tools, DecodeImuFromMtbAndXlogAgree) {
   }
   EXPECT_NE(a.err.find("0 gaps"), std::string::npos) << a.err;
   EXPECT_NE(a.err.find("100.0 Hz"), std::string::npos) << a.err;
+}
+
+// --csv prints every inertial value so that it reads back to the decoder's number exactly, in
+// all three payload formats (float32, fixed-point 12.20, float64).
+TEST(io_tools, DecodeImuCsvValuesReadBackExactly) {
+  for (const char* name : {"xsens/einride_mti_t1_output.bin", "xsens/einride_mti_t2_output.bin",
+                           "xsens/einride_mti_t4_output.bin"}) {
+    LINS_REQUIRE_SHARED_FILE(path, name);
+    test::TempDir dir("decode_imu_exact");
+    std::vector<std::optional<xsens::Vec3d>> acc;  // per MTData2 message (some carry none)
+    std::vector<std::optional<xsens::Vec3d>> gyr;
+    {
+      MtbSource raw(path, 4096);
+      xsens::XbusFramer framer;
+      SourceRecord rec;
+      while (raw.read(rec, 0ms) == ReadStatus::kOk) {
+        framer.push(rec.data, [&](const xsens::XbusFrame& f) {
+          const auto m = xsens::decode_mtdata2(f.payload);
+          if (!m) return;
+          acc.push_back(m->has(xsens::MtData2Field::kAcceleration)
+                            ? std::optional<xsens::Vec3d>(m->acceleration)
+                            : std::nullopt);
+          gyr.push_back(m->has(xsens::MtData2Field::kRateOfTurn)
+                            ? std::optional<xsens::Vec3d>(m->rate_of_turn)
+                            : std::nullopt);
+        });
+      }
+    }
+    const ToolRun r =
+        run_tool(std::string(LINS_DECODE_BIN) + " --imu " + path.string() + " --csv", dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto rows = parse_csv(r.out);
+    ASSERT_EQ(rows.size(), acc.size() + 1) << name;
+    const std::size_t ax = column(rows[0], "acc_x"), gx = column(rows[0], "gyr_x");
+    std::size_t inexact_at_6_decimals = 0;
+    std::size_t compared = 0;
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+      const auto& a = acc[i - 1];
+      const auto& g = gyr[i - 1];
+      for (std::size_t k = 0; k < 3; ++k) {
+        EXPECT_EQ(rows[i][ax + k].empty(), !a) << name << " " << i;
+        EXPECT_EQ(rows[i][gx + k].empty(), !g) << name << " " << i;
+        if (a) {
+          EXPECT_EQ(std::strtod(rows[i][ax + k].c_str(), nullptr), (*a)[k]) << name << " " << i;
+          char six[64];
+          std::snprintf(six, sizeof six, "%.6f", (*a)[k]);
+          if (std::strtod(six, nullptr) != (*a)[k]) ++inexact_at_6_decimals;
+          ++compared;
+        }
+        if (g) {
+          EXPECT_EQ(std::strtod(rows[i][gx + k].c_str(), nullptr), (*g)[k]) << name << " " << i;
+        }
+      }
+    }
+    EXPECT_GT(compared, 150U) << name;
+    // The check has teeth: 6 decimals would have changed these values.
+    EXPECT_GT(inexact_at_6_decimals, 0U) << name;
+  }
 }
 
 // Synthetic captures through the whole decode chain: every return at 10 m.

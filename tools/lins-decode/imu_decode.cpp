@@ -1,6 +1,7 @@
 #include "imu_decode.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cstdio>
 #include <ostream>
 #include <string>
@@ -35,11 +36,17 @@ std::string opt_u(bool present, std::uint64_t v) {
   return present ? std::to_string(v) : "";
 }
 
+// The shortest text that reads back to the same double (float32, fixed-point 12.20 / 16.32 and
+// float64 payloads all survive a round trip through the CSV).
 std::string vec(const MtData2Message& m, MtData2Field f, const xsens::Vec3d& v, char sep) {
   if (!m.has(f)) return sep == ',' ? ",," : "-";  // three empty CSV fields, or a dash
   char buf[96];
-  std::snprintf(buf, sizeof buf, "%.6f%c%.6f%c%.6f", v[0], sep, v[1], sep, v[2]);
-  return buf;
+  char* p = buf;
+  for (int i = 0; i < 3; ++i) {
+    if (i > 0) *p++ = sep;
+    p = std::to_chars(p, buf + sizeof buf, v[static_cast<std::size_t>(i)]).ptr;
+  }
+  return std::string(buf, p);
 }
 
 class ImuPrinter {
