@@ -325,6 +325,13 @@ TEST(io_tools, DecodeSyntheticRs16WithDifop) {
   EXPECT_NEAR(s.max_range, 10.0, 0.01);
   EXPECT_NE(s.err.find("8 data, 1 position/difop"), std::string::npos) << s.err;
   EXPECT_NE(s.err.find("model: rs16"), std::string::npos) << s.err;
+  // Decoded as the default VLP-16 (ports 2368 / 8308): nothing decodes, and the summary says
+  // where the datagrams went instead.
+  const Synthetic wrong = decode_synthetic(pcap, "", dir);
+  EXPECT_EQ(wrong.status, 1);
+  EXPECT_EQ(wrong.rows, 0U);
+  EXPECT_NE(wrong.err.find("8 datagrams to UDP 6699"), std::string::npos) << wrong.err;
+  EXPECT_NE(wrong.err.find("1 datagrams to UDP 7788"), std::string::npos) << wrong.err;
   // The same settings from a configuration file.
   const auto yaml = dir.file("rs16.yaml");
   test::write_bytes(yaml, "lidar:\n  model: rs16\n  port: 6699\n  aux_port: 7788\n");

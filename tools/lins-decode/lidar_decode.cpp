@@ -83,9 +83,10 @@ void print_scan(PointPrinter& printer, const Scan& scan, bool partial) {
   for (const auto& p : scan.points) printer.point(p, scan.start_time + p.time_ns, scan.sequence);
 }
 
+// Every UDP port passes: datagrams to neither configured port are counted per port by the
+// decoder, so the summary can say where the data went (a wrong model or port is obvious).
 io::PcapFilter make_filter(const LidarConfig& lidar, bool filter_source) {
   io::PcapFilter f;
-  f.dst_ports = {lidar.port, lidar.aux_port};
   if (filter_source && !lidar.sensor_address.empty()) {
     const auto ip = io::parse_ipv4(lidar.sensor_address);
     if (!ip)
@@ -110,6 +111,12 @@ void print_summary(std::ostream& err, const io::PcapSource& src, const LidarPack
         << " partial at end (" << totals.scan_points << " points), missing packets "
         << asm_counters->missing_packets << ", dropped scans " << asm_counters->dropped_scans
         << ", late packets " << asm_counters->late_packets << "\n";
+  }
+  if (!c.other_ports.empty()) {
+    err << "  other ports:";
+    for (const auto& [port, n] : c.other_ports) err << " " << n << " datagrams to UDP " << port << ";";
+    err << " not lidar.port " << dec.ports().first << " / lidar.aux_port " << dec.ports().second
+        << " (wrong lidar.model, or give lidar.port / lidar.aux_port)\n";
   }
   err << "  drops: " << s.filtered << " datagrams filtered (port/source/non-UDP), " << s.truncated
       << " truncated, " << s.fragments << " IP fragments, " << s.malformed << " malformed\n"

@@ -22,6 +22,10 @@ LidarGeometry LidarPacketDecoder::geometry() const noexcept {
 
 LidarPacketDecoder::Kind LidarPacketDecoder::decode(const io::SourceRecord& rec,
                                                     PacketPoints& out) {
+  if (rec.dst_port != config_.port && rec.dst_port != config_.aux_port && rec.dst_port != 0) {
+    ++counts_.other_ports[rec.dst_port];
+    return Kind::kOtherPort;
+  }
   return rs16_ ? decode_robosense(rec, out) : decode_velodyne(rec, out);
 }
 

@@ -3,8 +3,10 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
+#include <utility>
 
 #include "drivers/robosense/rs16_driver.hpp"
 #include "drivers/velodyne/vlp16_decoder.hpp"
@@ -21,6 +23,7 @@ struct LidarDecodeCounts {
   std::uint64_t bad_blocks = 0;
   std::uint64_t filtered_points = 0;
   std::uint64_t points = 0;
+  std::map<std::uint16_t, std::uint64_t> other_ports;  ///< datagrams to neither port, per port
   std::optional<std::uint8_t> product_id;  ///< Velodyne product-id byte last seen
   ReturnMode return_mode = ReturnMode::kUnknown;
 };
@@ -29,13 +32,17 @@ class LidarPacketDecoder {
  public:
   explicit LidarPacketDecoder(const LidarConfig& config);
 
-  enum class Kind : std::uint8_t { kData, kAux, kRejected };
-  /// Decodes a datagram from the data port into `out`, or consumes an aux-port datagram.
+  enum class Kind : std::uint8_t { kData, kAux, kRejected, kOtherPort };
+  /// Decodes a datagram from the data port into `out`, or consumes an aux-port datagram;
+  /// datagrams to any other port are only counted (per port).
   Kind decode(const io::SourceRecord& rec, PacketPoints& out);
 
   [[nodiscard]] LidarGeometry geometry() const noexcept;
   [[nodiscard]] const LidarDecodeCounts& counts() const noexcept { return counts_; }
   [[nodiscard]] LidarModel model() const noexcept { return config_.model; }
+  [[nodiscard]] std::pair<std::uint16_t, std::uint16_t> ports() const noexcept {
+    return {config_.port, config_.aux_port};
+  }
 
  private:
   Kind decode_velodyne(const io::SourceRecord& rec, PacketPoints& out);
