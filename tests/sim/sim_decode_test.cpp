@@ -44,7 +44,7 @@ Eigen::Vector3d expected_point(const LidarScanner& sc, std::size_t laser, double
 TEST_P(SimLidarDecode, PacketsDecodeToTheRayCastHits) {
   const DecodeCase c = GetParam();
   const SimWorld w = make_world(SceneKind::kPark, 4, 8.0);
-  LidarSensorSpec spec = c.model == LidarModel::kRs16 ? rs16_spec(c.dual) : vlp16_spec(c.dual);
+  LidarSensorSpec spec = lidar_sensor_spec(c.model, c.dual);
   spec.range_sigma_m = 0.0;
   spec.dropout_probability = 0.0;
   Eigen::Isometry3d ext = Eigen::Isometry3d::Identity();
@@ -74,7 +74,10 @@ TEST_P(SimLidarDecode, PacketsDecodeToTheRayCastHits) {
       ASSERT_TRUE(decode_rs16_msop(bytes, rs_cal, rs_opt, pts).has_value());
       EXPECT_EQ(pts.stamp.utc_ns, truth.first_firing);
     } else {
-      ASSERT_TRUE(vlp.decode(bytes, pts).has_value());
+      const auto info = vlp.decode(bytes, pts);
+      ASSERT_TRUE(info.has_value());
+      EXPECT_FALSE(info->product_mismatch);  // the product byte names the simulated model
+      EXPECT_EQ(vlp16_model_from_product_id(info->product_id), c.model);
       EXPECT_EQ(pts.stamp.us_past_hour, micros_past_hour(truth.first_firing));
     }
     // Single: one point per valid strongest return. Dual: the last return, plus the other
@@ -130,6 +133,8 @@ TEST_P(SimLidarDecode, PacketsDecodeToTheRayCastHits) {
 INSTANTIATE_TEST_SUITE_P(Models, SimLidarDecode,
                          ::testing::Values(DecodeCase{LidarModel::kVlp16, false},
                                            DecodeCase{LidarModel::kVlp16, true},
+                                           DecodeCase{LidarModel::kVlp16HiRes, false},
+                                           DecodeCase{LidarModel::kVlp16HiRes, true},
                                            DecodeCase{LidarModel::kRs16, false},
                                            DecodeCase{LidarModel::kRs16, true}));
 

@@ -12,6 +12,7 @@ add_library(lins_sim STATIC
   scene_sites_urban.cpp
   scene_sites_open.cpp
   sim_world.cpp
+  imu_errors.cpp
   imu_model.cpp
   lidar_spec.cpp
   lidar_scanner.cpp

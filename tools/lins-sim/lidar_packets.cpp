@@ -49,9 +49,10 @@ std::uint16_t azimuth_cdeg(double deg) noexcept {
 void fill_vlp16(const LidarScanner& scanner, LidarPacket& out) {
   const LidarSensorSpec& spec = scanner.spec();
   Vlp16PacketSpec p;
-  p.timestamp_us = micros_past_hour(out.first_firing);
+  p.timestamp_us = micros_past_hour(out.stamp);
   p.return_mode = spec.dual ? vlp16_layout::kReturnDual : vlp16_layout::kReturnStrongest;
-  p.product_id = vlp16_layout::kProductVlp16;
+  p.product_id = spec.model == LidarModel::kVlp16HiRes ? vlp16_layout::kProductPuckHiRes
+                                                       : vlp16_layout::kProductVlp16;
   for (std::size_t b = 0; b < 12; ++b) {
     // Single: block b holds sequences 2b, 2b+1. Dual: blocks 2k (last) and 2k+1 (strongest, or
     // the second return when the strongest is the last) both hold sequences 2k, 2k+1.
@@ -75,7 +76,7 @@ void fill_vlp16(const LidarScanner& scanner, LidarPacket& out) {
 void fill_rs16(const LidarScanner& scanner, LidarPacket& out) {
   const LidarSensorSpec& spec = scanner.spec();
   Rs16MsopSpec p;
-  p.stamp_utc_ns = out.first_firing;
+  p.stamp_utc_ns = out.stamp;
   for (std::size_t b = 0; b < 12; ++b) {
     // Single: block b holds sequences 2b, 2b+1. Dual: block b holds sequence b, records 0..15
     // the strongest and 16..31 the last return.
@@ -110,10 +111,11 @@ std::uint16_t quantize_range(double range, double unit) noexcept {
 }
 
 void build_data_packet(LidarScanner& scanner, std::uint64_t index, TimeNs first_firing,
-                       LidarPacket& out) {
+                       LidarPacket& out, TimeNs clock_offset) {
   const LidarSensorSpec& spec = scanner.spec();
   out.index = index;
   out.first_firing = first_firing;
+  out.stamp = first_firing + clock_offset;
   out.sequence_count = static_cast<std::size_t>(spec.sequences_per_packet);
   scanner.reseed(index);
   for (std::size_t s = 0; s < out.sequence_count; ++s) {

@@ -15,16 +15,18 @@ inline constexpr std::size_t kMaxLidarPayload = 1248;
 
 struct LidarPacket {
   std::uint64_t index = 0;
-  TimeNs first_firing = 0;  ///< packet stamp (whole microseconds)
+  TimeNs first_firing = 0;  ///< true time of the first firing (whole microseconds)
+  TimeNs stamp = 0;         ///< the packet's own timestamp: first_firing + the lidar clock offset
   std::array<std::uint8_t, kMaxLidarPayload> bytes{};
   std::size_t size = 0;
   std::array<FiringSequence, 24> sequences{};  ///< truth, in firing order
   std::size_t sequence_count = 0;
 };
 
-/// Fires the sequences of data packet `index` (stamp `first_firing`) and encodes them.
+/// Fires the sequences of data packet `index` at the true time `first_firing` and encodes them
+/// with the timestamp `first_firing + clock_offset` (a lidar clock off the IMU's).
 void build_data_packet(LidarScanner& scanner, std::uint64_t index, TimeNs first_firing,
-                       LidarPacket& out);
+                       LidarPacket& out, TimeNs clock_offset = 0);
 
 /// Raw distance for a measured range: round(range / unit), 0 for no return, saturating.
 [[nodiscard]] std::uint16_t quantize_range(double range, double unit) noexcept;

@@ -8,11 +8,11 @@
 
 namespace lins::sim {
 
-LidarSensorSpec vlp16_spec(bool dual) {
+LidarSensorSpec vlp16_spec(bool dual, LidarModel model) {
   LidarSensorSpec s;
-  s.model = LidarModel::kVlp16;
+  const Vlp16Calibration cal = vlp16_factory_calibration(model);
+  s.model = cal.model;  // kVlp16 or kVlp16HiRes (same timing, 2 mm LSB)
   s.dual = dual;
-  const Vlp16Calibration cal = vlp16_factory_calibration(LidarModel::kVlp16);
   for (std::size_t i = 0; i < 16; ++i) {
     s.elevation_rad[i] = cal.lasers[i].elevation_rad;
     s.vertical_offset_m[i] = cal.lasers[i].vertical_offset_m;
@@ -47,6 +47,10 @@ LidarSensorSpec rs16_spec(bool dual) {
   s.data_port = 6699;
   s.aux_port = 7788;
   return s;
+}
+
+LidarSensorSpec lidar_sensor_spec(LidarModel model, bool dual) {
+  return model == LidarModel::kRs16 ? rs16_spec(dual) : vlp16_spec(dual, model);
 }
 
 }  // namespace lins::sim

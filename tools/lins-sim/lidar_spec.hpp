@@ -36,9 +36,12 @@ struct LidarSensorSpec {
   }
 };
 
-/// VLP-16 (factory calibration of the project's Velodyne driver), strongest or dual return.
-[[nodiscard]] LidarSensorSpec vlp16_spec(bool dual);
+/// VLP-16 or Puck Hi-Res (`model` kVlp16HiRes: -10..+10 deg) with the factory calibration of
+/// the project's Velodyne driver, strongest or dual return.
+[[nodiscard]] LidarSensorSpec vlp16_spec(bool dual, LidarModel model = LidarModel::kVlp16);
 /// RS-LiDAR-16 with nominal angles (wire-formats.md §2.5), 0.5 cm resolution, standard timing.
 [[nodiscard]] LidarSensorSpec rs16_spec(bool dual);
+/// The spec of any supported model.
+[[nodiscard]] LidarSensorSpec lidar_sensor_spec(LidarModel model, bool dual);
 
 }  // namespace lins::sim

@@ -8,7 +8,7 @@ namespace lins::sim {
 
 LidarStream::LidarStream(LidarScanner& scanner, const Trajectory& trajectory, TimeNs start,
                          TimeNs end, const FaultPlan& faults, FaultLog& log, std::uint64_t seed,
-                         GeoOrigin geo)
+                         LidarStreamOptions options)
     : scanner_(scanner),
       trajectory_(trajectory),
       start_(start),
@@ -16,7 +16,7 @@ LidarStream::LidarStream(LidarScanner& scanner, const Trajectory& trajectory, Ti
       faults_(faults),
       log_(log),
       seed_(seed),
-      geo_(geo) {
+      options_(options) {
   next_aux_second_ = (start + kNsPerSec - 1) / kNsPerSec;
 }
 
@@ -65,7 +65,7 @@ bool LidarStream::next(Datagram& out) {
 bool LidarStream::emit_data(Datagram& out) {
   const std::uint64_t k = next_data_++;
   const TimeNs t = packet_time(k);
-  build_data_packet(scanner_, k, t, packet_);
+  build_data_packet(scanner_, k, t, packet_, options_.clock_offset);
   if (faults_.in_lidar_blackout(to_seconds(t - start_))) {
     log_.blackout_packets.push_back({k, t, 0});
     return false;
@@ -75,7 +75,7 @@ bool LidarStream::emit_data(Datagram& out) {
     return false;
   }
   const LidarSensorSpec& spec = scanner_.spec();
-  out.receive_time = data_receive_time(k);
+  out.receive_time = data_receive_time(k) + options_.clock_offset;
   out.src_ip = spec.sensor_ip;
   out.dst_ip = spec.host_ip;
   out.src_port = spec.data_port;
@@ -101,26 +101,28 @@ bool LidarStream::emit_data(Datagram& out) {
 void LidarStream::emit_aux(Datagram& out) {
   const LidarSensorSpec& spec = scanner_.spec();
   const TimeNs send = aux_send_time(next_aux_second_);
-  out.receive_time = send + 100 * kNsPerUs;
+  const TimeNs stamp = send + options_.clock_offset;
+  out.receive_time = stamp + 100 * kNsPerUs;
   out.src_ip = spec.sensor_ip;
   out.dst_ip = spec.host_ip;
   out.src_port = spec.aux_port;
   out.dst_port = spec.aux_port;
   out.is_data = false;
   if (spec.model == LidarModel::kRs16) {
-    const auto bytes = build_difop_packet(spec, send);
+    const auto bytes = build_difop_packet(spec, stamp);
     std::copy(bytes.begin(), bytes.end(), out.bytes.begin());
     out.size = bytes.size();
   } else {
     const TrajectoryState s = trajectory_.at(to_seconds(send - start_));
     constexpr double kMetresPerDeg = 111'320.0;
-    const double lat = geo_.lat_deg + s.p.y() / kMetresPerDeg;
+    const GeoOrigin& geo = options_.geo;
+    const double lat = geo.lat_deg + s.p.y() / kMetresPerDeg;
     const double lon =
-        geo_.lon_deg + s.p.x() / (kMetresPerDeg * std::cos(geo_.lat_deg * std::numbers::pi / 180));
+        geo.lon_deg + s.p.x() / (kMetresPerDeg * std::cos(geo.lat_deg * std::numbers::pi / 180));
     double course = 90.0 - std::atan2(s.v.y(), s.v.x()) * 180.0 / std::numbers::pi;
     course = std::fmod(course + 360.0, 360.0);
     const auto bytes =
-        build_position_packet(send, next_aux_second_, lat, lon, s.v.head<2>().norm(), course);
+        build_position_packet(stamp, next_aux_second_, lat, lon, s.v.head<2>().norm(), course);
     std::copy(bytes.begin(), bytes.end(), out.bytes.begin());
     out.size = bytes.size();
   }

@@ -20,6 +20,14 @@ struct GeoOrigin {
   double lon_deg = 114.2655;
 };
 
+struct LidarStreamOptions {
+  /// Lidar clock minus IMU clock: every lidar stamp (data and aux packet timestamps and the
+  /// receive / capture time) is the true time + clock_offset; the geometry stays the one at
+  /// the true firing time (an unsynchronised lidar, or latency the stamps do not see).
+  TimeNs clock_offset = 0;
+  GeoOrigin geo;
+};
+
 struct Datagram {
   TimeNs receive_time = 0;
   std::uint32_t src_ip = 0;
@@ -41,14 +49,16 @@ struct LidarStreamStats {
 class LidarStream {
  public:
   LidarStream(LidarScanner& scanner, const Trajectory& trajectory, TimeNs start, TimeNs end,
-              const FaultPlan& faults, FaultLog& log, std::uint64_t seed, GeoOrigin geo = {});
+              const FaultPlan& faults, FaultLog& log, std::uint64_t seed,
+              LidarStreamOptions options = {});
 
   /// Next datagram in receive order; false when the run is over.
   bool next(Datagram& out);
   /// Ground truth of the most recent data packet produced (sent or dropped).
   [[nodiscard]] const LidarPacket& last_packet() const noexcept { return packet_; }
   [[nodiscard]] const LidarStreamStats& stats() const noexcept { return stats_; }
-  /// Stamp of data packet k: start + k packet periods, floored to whole microseconds.
+  /// True first-firing time of data packet k: start + k packet periods, floored to whole
+  /// microseconds (its stamp is this + the clock offset).
   [[nodiscard]] TimeNs packet_time(std::uint64_t k) const noexcept;
   /// Number of data packets the run holds.
   [[nodiscard]] std::uint64_t packet_count() const noexcept;
@@ -66,7 +76,7 @@ class LidarStream {
   const FaultPlan& faults_;
   FaultLog& log_;
   std::uint64_t seed_;
-  GeoOrigin geo_;
+  LidarStreamOptions options_;
   std::uint64_t next_data_ = 0;
   std::int64_t next_aux_second_ = 0;
   LidarPacket packet_;

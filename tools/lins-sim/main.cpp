@@ -1,13 +1,16 @@
 // lins-sim --scene city|port|park|forest|parking --seconds S --seed N --out DIR
-//          [--lidar vlp16|rs16] [--imu-rate 100|200|400] [--return strongest|dual]
+//          [--world-seed N] [--lidar vlp16|puck-hires|rs16] [--imu-rate 100|200|400]
+//          [--return strongest|dual] [mount, IMU error, start and clock options: see --help]
 //          [--live [--live-lidar-port P] [--live-aux-port P] [--live-speed F] [--live-lead S]
 //                  [--live-config FILE]]
 // Writes synthetic sensor data with ground truth (docs/simulator.md).
 #include <boost/program_options.hpp>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <memory>
+#include <numbers>
 #include <string_view>
 #include <iostream>
 #include <sstream>
@@ -35,6 +38,75 @@ Eigen::Vector3d parse_vec3(const std::string& text, const char* what) {
   return v;
 }
 
+// Each component within +-limit, else an error naming the option.
+Eigen::Vector3d parse_bounded_vec3(const po::variables_map& vm, const char* what, double limit,
+                                   const char* unit) {
+  const Eigen::Vector3d v = parse_vec3(vm[what].as<std::string>(), what);
+  if (!(v.cwiseAbs().maxCoeff() <= limit)) {
+    char msg[160];
+    std::snprintf(msg, sizeof msg, "--%s %s: each component within +-%g %s", what,
+                  vm[what].as<std::string>().c_str(), limit, unit);
+    throw std::invalid_argument(msg);
+  }
+  return v;
+}
+
+double bounded(const po::variables_map& vm, const char* what, double lo, double hi,
+               const char* range) {
+  const double v = vm[what].as<double>();
+  if (!(v >= lo && v <= hi)) {
+    throw std::invalid_argument(std::string("--") + what + " " + std::to_string(v) + ": not in " +
+                                range);
+  }
+  return v;
+}
+
+// Mount (true extrinsic; --extrinsic-xyz is the old name of --extrinsic-translation) and the
+// error of the extrinsic written to config.yaml.
+void parse_mount(const po::variables_map& vm, SimOptions& o) {
+  const bool old_name = vm.count("extrinsic-xyz") != 0U;
+  const bool new_name = vm.count("extrinsic-translation") != 0U;
+  if (old_name && new_name) {
+    throw std::invalid_argument("--extrinsic-xyz is --extrinsic-translation: give one");
+  }
+  if (old_name || new_name) {
+    const char* key = old_name ? "extrinsic-xyz" : "extrinsic-translation";
+    o.lidar_in_imu_translation = parse_bounded_vec3(vm, key, 2.0, "m");
+  }
+  o.lidar_in_imu_rpy_deg = parse_bounded_vec3(vm, "extrinsic-rpy-deg", 45.0, "deg");
+  o.config_extrinsic_error_rpy_deg =
+      parse_bounded_vec3(vm, "config-extrinsic-error-deg", 10.0, "deg");
+  o.config_extrinsic_error_m = parse_bounded_vec3(vm, "config-extrinsic-error-m", 1.0, "m");
+}
+
+void parse_imu_errors(const po::variables_map& vm, SimOptions& o) {
+  o.imu_errors = lins::sim::parse_imu_error_mode(vm["imu-errors"].as<std::string>());
+  if (vm.count("no-imu-noise") != 0U) {
+    if (!vm["imu-errors"].defaulted() && o.imu_errors != lins::sim::ImuErrorMode::kNone) {
+      throw std::invalid_argument("--no-imu-noise means --imu-errors none");
+    }
+    o.imu_errors = lins::sim::ImuErrorMode::kNone;
+  }
+  o.imu_noise = o.imu_errors != lins::sim::ImuErrorMode::kNone;
+  if (vm.count("imu-scale-error") != 0U) {
+    o.imu_scale_error_max = bounded(vm, "imu-scale-error", 0.0, 5.0, "[0, 5] %") / 100.0;
+  }
+  if (vm.count("imu-misalignment-deg") != 0U) {
+    o.imu_misalignment_max_rad =
+        bounded(vm, "imu-misalignment-deg", 0.0, 2.0, "[0, 2] deg") * std::numbers::pi / 180.0;
+  }
+}
+
+void parse_start_and_clock(const po::variables_map& vm, SimOptions& o) {
+  if (vm.count("world-seed") != 0U) o.world_seed = vm["world-seed"].as<std::uint64_t>();
+  if (vm.count("still") != 0U) o.still_s = bounded(vm, "still", 0.0, 600.0, "[0, 600] s");
+  if (vm.count("start-speed") != 0U) {
+    o.start_speed_mps = bounded(vm, "start-speed", 1e-3, 30.0, "(0, 30] m/s");
+  }
+  const double offset = bounded(vm, "lidar-time-offset", -0.02, 0.02, "[-0.02, 0.02] s");
+  o.lidar_time_offset = static_cast<lins::TimeNs>(std::llround(offset * 1e9));
+}
+
 // The command line without the output directory, so meta.json does not depend on it.
 std::string recorded_command(int argc, char** argv) {
   std::string s = "lins-sim";
@@ -60,10 +132,12 @@ SimOptions to_options(const po::variables_map& vm) {
   const std::string lidar = vm["lidar"].as<std::string>();
   if (lidar == "vlp16") {
     o.lidar = lins::LidarModel::kVlp16;
+  } else if (lidar == "puck-hires") {
+    o.lidar = lins::LidarModel::kVlp16HiRes;
   } else if (lidar == "rs16") {
     o.lidar = lins::LidarModel::kRs16;
   } else {
-    throw std::invalid_argument("--lidar vlp16|rs16");
+    throw std::invalid_argument("--lidar vlp16|puck-hires|rs16");
   }
   const std::string ret = vm["return"].as<std::string>();
   if (ret != "strongest" && ret != "dual") throw std::invalid_argument("--return strongest|dual");
@@ -73,11 +147,10 @@ SimOptions to_options(const po::variables_map& vm) {
     throw std::invalid_argument("--imu-rate 100|200|400");
   }
   o.start_time = vm["start-utc"].as<std::int64_t>() * lins::kNsPerSec;
-  o.lidar_in_imu_translation = parse_vec3(vm["extrinsic-xyz"].as<std::string>(), "extrinsic-xyz");
-  o.lidar_in_imu_rpy_deg =
-      parse_vec3(vm["extrinsic-rpy-deg"].as<std::string>(), "extrinsic-rpy-deg");
+  parse_mount(vm, o);
+  parse_imu_errors(vm, o);
+  parse_start_and_clock(vm, o);
   o.lidar_noise = vm.count("no-lidar-noise") == 0U;
-  o.imu_noise = vm.count("no-imu-noise") == 0U;
   o.faults.packet_loss = vm["packet-loss"].as<double>();
   if (o.faults.packet_loss < 0.0 || o.faults.packet_loss > 1.0) {
     throw std::invalid_argument("--packet-loss in [0, 1]");
@@ -190,21 +263,43 @@ int main(int argc, char** argv) {
   opts.add_options()("help,h", "show this help")("scene", po::value<std::string>()->required(),
                                                  "city | port | park | forest | parking")(
       "seconds", po::value<double>()->required(), "duration, s")(
-      "seed", po::value<std::uint64_t>()->default_value(1), "random seed")(
+      "seed", po::value<std::uint64_t>()->default_value(1),
+      "random seed of the drive: speeds, suspension, sensor noise, faults")(
+      "world-seed", po::value<std::uint64_t>(),
+      "random seed of the scene layout and road (default: --seed)")(
       "out", po::value<std::string>(),
       "output directory (with --live optional: records what was sent)")(
-      "lidar", po::value<std::string>()->default_value("vlp16"), "vlp16 | rs16")(
+      "lidar", po::value<std::string>()->default_value("vlp16"), "vlp16 | puck-hires | rs16")(
       "imu-rate", po::value<double>()->default_value(400.0), "100 | 200 | 400 Hz")(
       "return", po::value<std::string>()->default_value("strongest"), "strongest | dual")(
       "start-utc",
       po::value<std::int64_t>()->default_value(lins::sim::kDefaultStartTime / lins::kNsPerSec),
-      "start time, UNIX seconds (UTC)")("extrinsic-xyz",
-                                        po::value<std::string>()->default_value("0.3,-0.1,0.8"),
-                                        "lidar origin in the IMU frame, m")(
+      "start time, UNIX seconds (UTC)")(
+      "extrinsic-translation", po::value<std::string>(),
+      "lidar origin in the IMU frame X,Y,Z, m, each within +-2 (default 0.3,-0.1,0.8)")(
+      "extrinsic-xyz", po::value<std::string>(), "old name of --extrinsic-translation")(
       "extrinsic-rpy-deg", po::value<std::string>()->default_value("1.5,-2,3"),
-      "lidar-to-IMU roll,pitch,yaw, deg (R = Rz Ry Rx)")("no-lidar-noise",
-                                                         "no range noise and no random dropouts")(
-      "no-imu-noise", "no IMU noise and no biases")("packet-loss",
+      "lidar-to-IMU roll,pitch,yaw, deg, each within +-45 (R = Rz Ry Rx; pitch > 0 tilts the "
+      "lidar forward, nose down)")(
+      "config-extrinsic-error-deg", po::value<std::string>()->default_value("0,0,0"),
+      "config.yaml rotation = Rz Ry Rx(R,P,Y) * true, deg, each within +-10")(
+      "config-extrinsic-error-m", po::value<std::string>()->default_value("0,0,0"),
+      "config.yaml translation = true + X,Y,Z, m, each within +-1")(
+      "still", po::value<double>(),
+      "seconds at rest before driving off, [0, 600] (default: the scene's, 3)")(
+      "start-speed", po::value<double>(),
+      "start mid-drive: the recording begins when the vehicle first reaches V m/s, (0, 30]")(
+      "lidar-time-offset", po::value<double>()->default_value(0.0),
+      "lidar stamps = true time + S, |S| <= 0.02 s (geometry at the true time)")(
+      "no-lidar-noise", "no range noise and no random dropouts")(
+      "no-imu-noise", "no IMU noise and no biases (= --imu-errors none)")(
+      "imu-errors", po::value<std::string>()->default_value("ideal-bias"),
+      "none | ideal-bias (white noise, turn-on bias, random walk) | realistic (also scale, "
+      "misalignment, Gauss-Markov bias, warm-up drift, drawn from --seed)")(
+      "imu-scale-error", po::value<double>(),
+      "max abs scale-factor error per axis, % [0, 5] (realistic: 0.3)")(
+      "imu-misalignment-deg", po::value<double>(),
+      "max abs axis misalignment per axis pair, deg [0, 2] (realistic: 0.1)")("packet-loss",
                                                     po::value<double>()->default_value(0.0),
                                                     "fault: lidar packet loss probability")(
       "lidar-blackout", po::value<std::vector<std::string>>()->default_value({}, ""),

@@ -1,6 +1,8 @@
 #include "tools/lins-sim/metadata.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -95,6 +97,74 @@ void write_faults(JsonWriter& j, const SimOptions& o, const FaultLog& f) {
   j.end_object();
 }
 
+std::vector<double> rows(const Eigen::Matrix3d& m) {
+  return {m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2)};
+}
+
+Eigen::Vector3d rpy_deg(const Eigen::Matrix3d& r) {
+  // R = Rz(yaw) Ry(pitch) Rx(roll).
+  constexpr double kRadToDeg = 57.29577951308232;
+  return Eigen::Vector3d(std::atan2(r(2, 1), r(2, 2)), std::asin(-std::clamp(r(2, 0), -1.0, 1.0)),
+                         std::atan2(r(1, 0), r(0, 0))) *
+         kRadToDeg;
+}
+
+void write_triad_errors(JsonWriter& j, std::string_view key, const TriadErrors& e) {
+  j.begin_object(key)
+      .array("scale_error", vec(e.scale))
+      .array("matrix_rows", rows(e.matrix()))
+      .value("gauss_markov_sigma", e.gauss_markov_sigma)
+      .value("gauss_markov_tau_s", e.gauss_markov_tau_s)
+      .array("drift_amplitude", vec(e.drift_amplitude))
+      .value("drift_tau_s", e.drift_tau_s)
+      .end_object();
+}
+
+void write_imu_errors(JsonWriter& j, const SimOptions& o) {
+  const ImuErrorSpec spec = o.imu_error_spec();
+  const ImuErrorModel m = o.imu_error_model();
+  j.begin_object("errors")
+      .value("mode", imu_error_mode_name(o.imu_errors))
+      .value("model", "measured = M * true + bias + white noise; bias = turn-on + random walk "
+                      "+ Gauss-Markov + drift(t) = amplitude (1 - exp(-t / drift_tau_s))")
+      .value("scale_error_max", spec.scale_max)
+      .value("misalignment_max_rad", spec.misalignment_max_rad);
+  write_triad_errors(j, "accel", m.accel);
+  write_triad_errors(j, "gyro", m.gyro);
+  j.end_object();
+}
+
+void write_pose(JsonWriter& j, std::string_view key, const Eigen::Isometry3d& t) {
+  j.begin_object(key)
+      .array("translation", vec(t.translation()))
+      .array("quaternion_xyzw", quat_xyzw(t))
+      .array("rpy_deg", vec(rpy_deg(t.linear())))
+      .end_object();
+}
+
+void write_extrinsic(JsonWriter& j, const SimOptions& o) {
+  const Eigen::Isometry3d truth = o.lidar_in_imu();
+  const Eigen::Isometry3d configured = o.configured_lidar_in_imu();
+  const Eigen::AngleAxisd error_rotation(configured.linear() * truth.linear().transpose());
+  j.begin_object("extrinsic")
+      .begin_object("lidar_in_imu")
+      .array("translation", vec(o.lidar_in_imu_translation))
+      .array("quaternion_xyzw", quat_xyzw(truth))
+      .array("rpy_deg", vec(o.lidar_in_imu_rpy_deg))
+      .end_object()
+      .begin_object("config_error")
+      .value("definition", "configured rotation = R_error * R_true (R_error = Rz Ry Rx of "
+                           "rpy_deg, IMU frame); configured translation = true + translation_m")
+      .array("rpy_deg", vec(o.config_extrinsic_error_rpy_deg))
+      .array("translation_m", vec(o.config_extrinsic_error_m))
+      .value("rotation_angle_deg",
+             o.has_config_extrinsic_error() ? error_rotation.angle() * 57.29577951308232 : 0.0)
+      .value("translation_norm_m", o.config_extrinsic_error_m.norm())
+      .end_object();
+  write_pose(j, "configured_lidar_in_imu", configured);
+  j.end_object();
+}
+
 }  // namespace
 
 std::string lidar_model_name(LidarModel m) {
@@ -131,7 +201,7 @@ struct ConfigIo {
 std::string config_yaml(const SimOptions& o, const ConfigIo& io) {
   const LidarSensorSpec spec = o.lidar_spec();
   const ImuNoiseModel n = o.imu_noise_model();
-  const Eigen::Isometry3d ext = o.lidar_in_imu();
+  const Eigen::Isometry3d ext = o.configured_lidar_in_imu();
   const auto q = quat_xyzw(ext);
   const Eigen::Vector3d t = ext.translation();
   std::string y = io.header;
@@ -194,6 +264,7 @@ std::string make_meta_json(const SimOptions& o, const SimSummary& s) {
       .value("command", o.command_line)
       .value("scene", scene_kind_name(o.scene))
       .value("seed", o.seed)
+      .value("world_seed", o.scene_seed())
       .value("seconds", o.seconds)
       .value("start_time_ns", static_cast<std::int64_t>(o.start_time))
       .value("end_time_ns", static_cast<std::int64_t>(o.start_time + from_seconds(o.seconds)))
@@ -207,7 +278,10 @@ std::string make_meta_json(const SimOptions& o, const SimSummary& s) {
   j.begin_object("trajectory")
       .value("distance_m", s.distance_m)
       .value("max_speed_mps", s.max_speed_mps)
-      .value("rest_s", route_spec(o.scene).style.rest_s)
+      .value("rest_s", s.rest_s)
+      .value("start_speed_mps", o.start_speed_mps)
+      .value("drive_time_at_start_s", s.drive_start_time_s)
+      .value("first_speed_mps", s.first_speed_mps)
       .value("loop_length_m", s.loop_length_m)
       .value("laps_planned", s.laps)
       .value("end_to_start_m", s.start_end_distance_m)
@@ -227,6 +301,9 @@ std::string make_meta_json(const SimOptions& o, const SimSummary& s) {
       .value("dropout_probability", spec.dropout_probability)
       .value("min_range_m", spec.min_range_m)
       .value("max_range_m", spec.max_range_m)
+      .value("time_offset_s", to_seconds(o.lidar_time_offset))
+      .value("time_offset_convention", "every lidar stamp (packet timestamp, receive time) = "
+                                       "true time + time_offset_s; geometry at the true time")
       .value("data_packets_sent", s.lidar.data_packets_sent)
       .value("aux_packets_sent", s.lidar.aux_packets_sent)
       .value("rays_cast", s.rays)
@@ -253,15 +330,10 @@ std::string make_meta_json(const SimOptions& o, const SimSummary& s) {
   j.array("accel_bias_initial", vec(s.accel_bias0))
       .array("gyro_bias_initial", vec(s.gyro_bias0))
       .array("accel_bias_final", vec(s.accel_bias_end))
-      .array("gyro_bias_final", vec(s.gyro_bias_end))
-      .end_object();
-  j.begin_object("extrinsic")
-      .begin_object("lidar_in_imu")
-      .array("translation", vec(o.lidar_in_imu_translation))
-      .array("quaternion_xyzw", quat_xyzw(o.lidar_in_imu()))
-      .array("rpy_deg", vec(o.lidar_in_imu_rpy_deg))
-      .end_object()
-      .end_object();
+      .array("gyro_bias_final", vec(s.gyro_bias_end));
+  write_imu_errors(j, o);
+  j.end_object();
+  write_extrinsic(j, o);
   j.begin_object("scene")
       .value("primitives", static_cast<std::uint64_t>(s.primitives))
       .end_object();

@@ -16,6 +16,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 void track_motion(const ImuFrame& f, double t, SimSummary& s, Eigen::Vector3d& prev) {
   if (f.index == 0) {
     s.first_position = f.truth.p;
+    s.first_speed_mps = f.truth.v.norm();
     s.closest_return_m = 1e18;
   } else {
     s.distance_m += (f.truth.p - prev).norm();
@@ -26,20 +27,43 @@ void track_motion(const ImuFrame& f, double t, SimSummary& s, Eigen::Vector3d& p
   if (t > 20.0) s.closest_return_m = std::min(s.closest_return_m, s.start_end_distance_m);
 }
 
+Eigen::Matrix3d rotation_from_rpy_deg(const Eigen::Vector3d& rpy_deg) {
+  return (Eigen::AngleAxisd(rpy_deg.z() * kDeg, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(rpy_deg.y() * kDeg, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rpy_deg.x() * kDeg, Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
 }  // namespace
 
 Eigen::Isometry3d SimOptions::lidar_in_imu() const {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = (Eigen::AngleAxisd(lidar_in_imu_rpy_deg.z() * kDeg, Eigen::Vector3d::UnitZ()) *
-                Eigen::AngleAxisd(lidar_in_imu_rpy_deg.y() * kDeg, Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(lidar_in_imu_rpy_deg.x() * kDeg, Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
+  t.linear() = rotation_from_rpy_deg(lidar_in_imu_rpy_deg);
   t.translation() = lidar_in_imu_translation;
   return t;
 }
 
+Eigen::Isometry3d SimOptions::configured_lidar_in_imu() const {
+  Eigen::Isometry3d t = lidar_in_imu();
+  if (!has_config_extrinsic_error()) return t;
+  t.linear() = rotation_from_rpy_deg(config_extrinsic_error_rpy_deg) * t.linear();
+  t.translation() += config_extrinsic_error_m;
+  return t;
+}
+
+WorldOptions SimOptions::world_options() const {
+  WorldOptions w;
+  w.kind = scene;
+  w.world_seed = scene_seed();
+  w.drive_seed = seed;
+  w.seconds = seconds;
+  w.still_s = still_s;
+  w.start_speed_mps = start_speed_mps;
+  return w;
+}
+
 LidarSensorSpec SimOptions::lidar_spec() const {
-  LidarSensorSpec s = lidar == LidarModel::kRs16 ? rs16_spec(dual_return) : vlp16_spec(dual_return);
+  LidarSensorSpec s = lidar_sensor_spec(lidar, dual_return);
   if (!lidar_noise) {
     s.range_sigma_m = 0.0;
     s.dropout_probability = 0.0;
@@ -49,8 +73,21 @@ LidarSensorSpec SimOptions::lidar_spec() const {
 
 ImuNoiseModel SimOptions::imu_noise_model() const {
   ImuNoiseModel n;
-  if (!imu_noise) n = ImuNoiseModel{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  if (!imu_noise || imu_errors == ImuErrorMode::kNone) {
+    n = ImuNoiseModel{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  }
   return n;
+}
+
+ImuErrorSpec SimOptions::imu_error_spec() const {
+  ImuErrorSpec s = lins::sim::imu_error_spec(imu_errors);
+  if (imu_scale_error_max) s.scale_max = *imu_scale_error_max;
+  if (imu_misalignment_max_rad) s.misalignment_max_rad = *imu_misalignment_max_rad;
+  return s;
+}
+
+ImuErrorModel SimOptions::imu_error_model() const {
+  return draw_imu_errors(imu_error_spec(), seed);
 }
 
 std::uint32_t SimOptions::imu_baud() const {
@@ -64,15 +101,17 @@ std::uint32_t SimOptions::imu_baud() const {
 SimSummary run_simulation(const SimOptions& o, SimSink& sink) {
   const auto wall0 = std::chrono::steady_clock::now();
   SimSummary summary;
-  SimWorld world = make_world(o.scene, o.seed, o.seconds);
+  SimWorld world = make_world(o.world_options());
   summary.primitives = world.scene->primitive_count();
   summary.laps = world.laps;
+  summary.rest_s = world.route.style.rest_s;
+  summary.drive_start_time_s = world.start_time_s;
   summary.loop_length_m = loop_length(world.route);
   const TimeNs end = o.start_time + from_seconds(o.seconds);
   const LidarSensorSpec spec = o.lidar_spec();
   LidarScanner scanner(spec, *world.scene, *world.trajectory, o.lidar_in_imu(), o.start_time,
                        o.seed);
-  ImuModel imu(o.imu_noise_model(), o.imu_rate_hz, o.seed);
+  ImuModel imu(o.imu_noise_model(), o.imu_rate_hz, o.seed, o.imu_error_model());
   summary.accel_bias0 = imu.initial_accel_bias();
   summary.gyro_bias0 = imu.initial_gyro_bias();
 
@@ -81,7 +120,10 @@ SimSummary run_simulation(const SimOptions& o, SimSink& sink) {
   const FaultPlan plan(
       o.faults, o.seed, static_cast<std::uint64_t>((end - o.start_time) / period),
       static_cast<std::uint64_t>((end - o.start_time + imu_period - 1) / imu_period));
-  LidarStream lidar(scanner, *world.trajectory, o.start_time, end, plan, summary.faults, o.seed);
+  LidarStreamOptions lidar_options;
+  lidar_options.clock_offset = o.lidar_time_offset;
+  LidarStream lidar(scanner, *world.trajectory, o.start_time, end, plan, summary.faults, o.seed,
+                    lidar_options);
   ImuStream imu_stream(imu, *world.trajectory, o.imu_rate_hz, o.imu_baud(), o.start_time, end, plan,
                        summary.faults, o.seed);
 

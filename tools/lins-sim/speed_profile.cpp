@@ -30,7 +30,7 @@ double blend_distance(double v0, double v1, double accel) noexcept {
 }  // namespace
 
 SpeedProfile::SpeedProfile(const PlanarPath& path, const DrivingStyle& style, SimRng& rng) {
-  push(style.rest_s, 0.0, 0.0);
+  if (style.rest_s > 0.0) push(style.rest_s, 0.0, 0.0);
   const auto& segs = path.segments();
   double v = 0.0;
   for (std::size_t i = 0; i < segs.size(); ++i) {
@@ -94,7 +94,25 @@ double SpeedProfile::duration() const noexcept {
   return pieces_.back().t0 + pieces_.back().duration;
 }
 
-ArcState SpeedProfile::at(double t) const noexcept {
+double SpeedProfile::first_time_at_speed(double v) const noexcept {
+  for (const SpeedPiece& p : pieces_) {
+    if (p.v0 >= v) return p.t0;
+    if (p.v1 < v) continue;
+    // The blend rises monotonically from v0 to v1: bisect smootherstep(u) = (v - v0) / dv.
+    const double target = (v - p.v0) / (p.v1 - p.v0);
+    double lo = 0.0;
+    double hi = 1.0;
+    for (int it = 0; it < 64 && (hi - lo) * p.duration > 1e-9; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (smootherstep(mid) < target ? lo : hi) = mid;
+    }
+    return p.t0 + hi * p.duration;
+  }
+  return -1.0;
+}
+
+ArcState SpeedProfile::at(double t_recording) const noexcept {
+  const double t = t_recording + start_time_;
   auto it = std::upper_bound(pieces_.begin(), pieces_.end(), t,
                              [](double v, const SpeedPiece& p) { return v < p.t0; });
   const SpeedPiece& p = *(it == pieces_.begin() ? it : it - 1);

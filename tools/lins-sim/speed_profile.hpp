@@ -36,13 +36,21 @@ struct DrivingStyle {
 
 class SpeedProfile {
  public:
-  /// Plans speeds over every segment of `path`: rest, then per straight a random cruise speed,
-  /// braking to each turn's speed, constant speed through turns.
+  /// Plans speeds over every segment of `path`: rest (none when rest_s is 0: the vehicle
+  /// drives off at once), then per straight a random cruise speed, braking to each turn's
+  /// speed, constant speed through turns.
   SpeedProfile(const PlanarPath& path, const DrivingStyle& style, SimRng& rng);
 
+  /// State at `t` seconds after the recording start (plan time t + start_time()).
   [[nodiscard]] ArcState at(double t) const noexcept;
-  /// Time at which the plan ends (the vehicle then keeps its last speed).
+  /// Time at which the plan ends (the vehicle then keeps its last speed), plan time.
   [[nodiscard]] double duration() const noexcept;
+  /// First plan time at which the speed reaches `v` m/s (to within 1e-9 s), or a negative
+  /// value when it never does.
+  [[nodiscard]] double first_time_at_speed(double v) const noexcept;
+  /// Starts the recording at plan time `t` (mid-drive, as after a restart); 0 by default.
+  void start_at(double t) noexcept { start_time_ = t; }
+  [[nodiscard]] double start_time() const noexcept { return start_time_; }
   [[nodiscard]] const std::vector<SpeedPiece>& pieces() const noexcept { return pieces_; }
 
  private:
@@ -50,6 +58,7 @@ class SpeedProfile {
   void plan_straight(double length, double v_in, double v_out, double v_cruise, double accel);
 
   std::vector<SpeedPiece> pieces_;
+  double start_time_ = 0.0;
 };
 
 }  // namespace lins::sim
