@@ -21,6 +21,8 @@ lidar:
   max_returns: 2                # returns per firing the scan buffers are sized for (1 or 2)
   max_scan_duration_s: 0.3      # s; a scan is cut after this even without crossing the cut azimuth
   max_clock_offset_s: 0.25      # s; |sensor - receive clock| above this = not GPS locked (docs/time.md)
+  max_packet_rate_factor: 1.5   # x the model's physical packet rate; faster packets are rejected (docs/reliability.md)
+  integrity_hold_s: 1.0         # s; scans stay flagged (pose status degraded) this long after a rejected packet
 
 imu:
   device: "/dev/ttyUSB0"        # serial device of the MTi
@@ -30,6 +32,8 @@ imu:
   clock_segment_s: 1            # s; SampleTimeFine offset estimator keeps one minimum per segment
   clock_segments: 16            # count; segment minima in the offset/drift fit (16 s history)
   clock_jump_s: 0.5             # s; an offset change beyond this is a device reset / clock step
+  max_acceleration: 156.9064    # m/s^2; a sample with a larger (or non-finite) component is dropped (MTi: 16 g)
+  max_angular_rate: 34.906585039886591  # rad/s; a larger (or non-finite) rate is dropped (MTi: 2000 deg/s)
   noise:
     accel_density: 0.0014       # m/s^2/sqrt(Hz); accelerometer white noise
     gyro_density: 0.00017       # rad/s/sqrt(Hz); gyroscope white noise

@@ -164,6 +164,7 @@ class OutputStage {
     return predictor_.estimates_too_old();
   }
   [[nodiscard]] const PoseStatusCounts& status_counts() const noexcept { return status_; }
+  [[nodiscard]] const fusion::ImuRatePredictor& predictor() const noexcept { return predictor_; }
 
  private:
   void count_status(PoseStatus s) noexcept;

@@ -38,6 +38,9 @@ void ReplayOutputs::finish() {
 void add_output_counters(RunStats& s, const OutputStage& output) {
   s.set_counter("output.published", output.published());
   s.set_counter("output.estimates_too_old", output.estimates_too_old());
+  s.set_counter("output.rejected_samples", output.predictor().rejected_samples());
+  s.set_counter("output.rejected_estimates", output.predictor().rejected_estimates());
+  s.set_counter("output.nonfinite_poses", output.predictor().nonfinite_outputs());
   const PoseStatusCounts& c = output.status_counts();
   s.set_counter("poses.initializing", c.of(PoseStatus::kInitializing));
   s.set_counter("poses.tracking", c.of(PoseStatus::kTracking));
@@ -53,6 +56,14 @@ void add_frontend_counters(RunStats& s, const LidarFrontEnd& lidar, const ImuFro
   s.set_counter("lidar.decoded", l.decoded);
   s.set_counter("lidar.decode_errors", l.decode_errors);
   s.set_counter("lidar.aux_packets", l.aux_packets);
+  s.set_counter("lidar.aux_errors", l.aux_errors);
+  s.set_counter("lidar.rejected_points", l.rejected_points);
+  s.set_counter("lidar.flagged_scans", l.flagged_scans);
+  const auto& g = lidar.integrity();
+  s.set_counter("lidar.rejected_rate", g.rejected_rate);
+  s.set_counter("lidar.rejected_interleaved", g.rejected_interleaved);
+  s.set_counter("lidar.rejected_backwards", g.rejected_backwards);
+  s.set_counter("lidar.stream_switches", g.switches);
   s.set_counter("lidar.invalid_stamps", l.invalid_stamps);
   const auto& a = lidar.assembler();
   s.set_counter("assembler.scans", a.scans);
@@ -78,6 +89,8 @@ void add_frontend_counters(RunStats& s, const LidarFrontEnd& lidar, const ImuFro
   s.set_counter("imu.decode_errors", i.decode_errors);
   s.set_counter("imu.untimed", i.untimed);
   s.set_counter("imu.no_inertial_data", i.no_inertial_data);
+  s.set_counter("imu.rejected_nonfinite", i.rejected_nonfinite);
+  s.set_counter("imu.rejected_out_of_range", i.rejected_out_of_range);
   s.set_counter("xbus.bad_checksums", imu.framer().bad_checksums);
   s.set_counter("xbus.resyncs", imu.framer().resyncs);
   s.set_counter("xbus.garbage_bytes", imu.framer().garbage_bytes);
@@ -96,6 +109,10 @@ void add_chain_counters(RunStats& s, const EstimationChain& chain) {
   s.set_counter("estimator.rejected_scans", c.rejected_scans);
   s.set_counter("estimator.inconsistent_scans", c.inconsistent_scans);
   s.set_counter("estimator.inconsistency_resets", c.inconsistency_resets);
+  s.set_counter("estimator.nonfinite_resets", c.nonfinite_resets);
+  s.set_counter("estimator.imu_nonfinite", c.imu_nonfinite);
+  s.set_counter("estimator.unverified_scans", c.unverified_scans);
+  s.set_counter("estimator.flagged_scans", c.flagged_scans);
   s.set_counter("mapping.keyframes", chain.mapper().keyframes());
   s.set_counter("mapping.loop_closures", chain.mapper().loop_closures());
 }

@@ -18,6 +18,7 @@
 #include "lins/core/config.hpp"
 #include "lins/core/imu_clock.hpp"
 #include "lins/core/lidar_clock.hpp"
+#include "lins/core/lidar_stream_integrity.hpp"
 #include "lins/core/scan_assembler.hpp"
 #include "lins/io/source.hpp"
 
@@ -27,7 +28,10 @@ struct LidarFrontEndStats {
   std::uint64_t datagrams = 0;
   std::uint64_t decoded = 0;
   std::uint64_t decode_errors = 0;
-  std::uint64_t aux_packets = 0;  ///< position (Velodyne) / DIFOP (RS-16) datagrams
+  std::uint64_t aux_packets = 0;  ///< valid position (Velodyne) / DIFOP (RS-16) datagrams
+  std::uint64_t aux_errors = 0;   ///< aux-port datagrams that are not a valid position / DIFOP
+  std::uint64_t rejected_points = 0;  ///< decoded points non-finite or beyond lidar.max_range
+  std::uint64_t flagged_scans = 0;    ///< scans handed out with Scan::suspect set
   std::uint64_t other_ports = 0;  ///< datagrams to neither port (ignored)
   std::uint64_t invalid_stamps = 0;
 };
@@ -39,7 +43,7 @@ class LidarFrontEnd {
   /// One datagram; returns a completed scan (its buffer is held until release()).
   [[nodiscard]] std::optional<Scan> process(const io::SourceRecord& record);
   /// At end of input: the partial last scan, if any.
-  [[nodiscard]] std::optional<Scan> flush() { return assembler_.flush(); }
+  [[nodiscard]] std::optional<Scan> flush() { return flag(assembler_.flush(), last_receive_); }
   void release(std::uint16_t pool_index) { assembler_.release(pool_index); }
 
   [[nodiscard]] const LidarGeometry& geometry() const noexcept { return geometry_; }
@@ -49,9 +53,21 @@ class LidarFrontEnd {
     return assembler_.counters();
   }
   [[nodiscard]] const LidarClockStats& clock() const noexcept { return clock_.stats(); }
+  [[nodiscard]] const LidarStreamIntegrityStats& integrity() const noexcept {
+    return integrity_.stats();
+  }
 
  private:
   bool decode(const io::SourceRecord& record);
+  /// Aux port: only a well-formed position packet (Velodyne) / DIFOP (RS-16) counts as one.
+  void process_aux(const io::SourceRecord& record);
+  /// The stream-integrity verdict on the decoded packet; false = rejected (counted).
+  bool passes_integrity(TimeNs receive_time);
+  /// Drops decoded points that are non-finite or beyond max_range (counted).
+  void drop_impossible_points();
+  /// Marks a completed scan suspect when packets were rejected since the previous scan or
+  /// within lidar.integrity_hold_s before `now`.
+  std::optional<Scan> flag(std::optional<Scan> scan, TimeNs now);
 
   LidarConfig config_;
   std::optional<Vlp16Decoder> vlp16_;
@@ -60,6 +76,12 @@ class LidarFrontEnd {
   LidarClock clock_;
   ScanAssembler assembler_;
   std::unique_ptr<PacketPoints> points_ = std::make_unique<PacketPoints>();
+  LidarStreamIntegrity integrity_;
+  TimeNs hold_ns_;
+  bool rejected_since_scan_ = false;
+  bool have_rejection_ = false;
+  TimeNs last_rejection_ = 0;  ///< receive time of the newest rejected packet
+  TimeNs last_receive_ = 0;
   LidarFrontEndStats stats_;
 };
 
@@ -70,6 +92,8 @@ struct ImuFrontEndStats {
   std::uint64_t decode_errors = 0;
   std::uint64_t no_inertial_data = 0;  ///< MTData2 without acceleration + rate of turn
   std::uint64_t untimed = 0;
+  std::uint64_t rejected_nonfinite = 0;     ///< NaN / inf acceleration or rate: dropped
+  std::uint64_t rejected_out_of_range = 0;  ///< beyond imu.max_acceleration / max_angular_rate
   std::uint64_t samples = 0;
 };
 
@@ -108,7 +132,11 @@ class ImuFrontEnd {
  private:
   static constexpr std::uint8_t kMtData2Mid = 0x36;
   bool to_sample(const xsens::XbusFrame& f, std::optional<TimeNs> rx, ImuSample& out);
+  /// False (and counted) for a reading no MTi can produce: non-finite or beyond its range.
+  bool physical(const xsens::MtData2Message& m);
 
+  double max_acceleration_;
+  double max_angular_rate_;
   xsens::XbusFramer framer_;
   ImuClock clock_;
   std::uint32_t counter_high_ = 0;  ///< unwrapping of the 16-bit packet counter

@@ -6,6 +6,7 @@ add_library(lins_core STATIC
   config_loader.cpp
   clock_offset_estimator.cpp
   lidar_clock.cpp
+  lidar_stream_integrity.cpp
   imu_clock.cpp
   scan_assembler.cpp
 )

@@ -51,6 +51,8 @@ std::vector<ConfigKey> build_keys() {
     make_key("lidar.max_returns", [](C& c) { return &c.lidar.max_returns; }, range(1, 2), "returns per firing the scan buffers are sized for (1 or 2)", [](std::uint32_t& v) { return check_returns(v); }),
     make_key("lidar.max_scan_duration_s", [](C& c) { return &c.lidar.max_scan_duration_s; }, above(0.01, 2.0), "s, a scan is cut after this even without crossing the cut azimuth"),
     make_key("lidar.max_clock_offset_s", [](C& c) { return &c.lidar.max_clock_offset_s; }, above(0.0, 3600.0), "s, |sensor - receive clock| above this = not GPS locked (docs/time.md)"),
+    make_key("lidar.max_packet_rate_factor", [](C& c) { return &c.lidar.max_packet_rate_factor; }, above(1.0, 100.0), "packets faster than this x the model's physical rate (1 / packet duration) are rejected as not from one sensor"),
+    make_key("lidar.integrity_hold_s", [](C& c) { return &c.lidar.integrity_hold_s; }, range(0.0, 60.0), "s, after a packet rejected by the stream-integrity check, scans stay flagged (pose status degraded)"),
     // imu.*
     make_key("imu.device", [](C& c) { return &c.imu.device; }, any_value(), "serial device of the MTi"),
     make_key("imu.baud", [](C& c) { return &c.imu.baud; }, any_value(), "bit/s, serial baud rate", [](std::uint32_t& v) { return check_baud(v); }),
@@ -59,6 +61,8 @@ std::vector<ConfigKey> build_keys() {
     make_key("imu.clock_segment_s", [](C& c) { return &c.imu.clock_segment_s; }, above(0.01, 60.0), "s, SampleTimeFine offset estimator: one minimum per segment"),
     make_key("imu.clock_segments", [](C& c) { return &c.imu.clock_segments; }, range(2, 64), "segments in the offset/drift fit"),
     make_key("imu.clock_jump_s", [](C& c) { return &c.imu.clock_jump_s; }, above(0.001, 3600.0), "s, offset change treated as a device reset / clock step"),
+    make_key("imu.max_acceleration", [](C& c) { return &c.imu.max_acceleration; }, above(0.0, 10000.0), "m/s^2, a sample with a larger |acceleration component| (or a non-finite one) is dropped and counted (MTi: 16 g)"),
+    make_key("imu.max_angular_rate", [](C& c) { return &c.imu.max_angular_rate; }, above(0.0, 1000.0), "rad/s, a sample with a larger |rate component| (or a non-finite one) is dropped and counted (MTi: 2000 deg/s)"),
     make_key("imu.noise.accel_density", [](C& c) { return &c.imu.noise.accel_density; }, above(0.0, 10.0), "m/s^2/sqrt(Hz), accelerometer white noise"),
     make_key("imu.noise.gyro_density", [](C& c) { return &c.imu.noise.gyro_density; }, above(0.0, 1.0), "rad/s/sqrt(Hz), gyroscope white noise"),
     make_key("imu.noise.accel_bias_walk", [](C& c) { return &c.imu.noise.accel_bias_walk; }, above(0.0, 1.0), "m/s^3/sqrt(Hz), accelerometer bias random walk"),

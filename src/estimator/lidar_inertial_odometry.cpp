@@ -209,6 +209,41 @@ void LidarInertialOdometry::reset_to_consistent_biases(TimeNs dt_ns) {
   ++counters_.inconsistency_resets;
 }
 
+void LidarInertialOdometry::guard_world_pose(const Eigen::Isometry3d& before,
+                                             const Mat6& cov_before, OdometryResult& result) {
+  if (world_body_.matrix().allFinite() && world_cov_.allFinite()) return;
+  world_body_ = before;
+  world_cov_ = cov_before;
+  result.relative_pose.setIdentity();
+  result.relative_covariance.setZero();
+  if (result.status != OdometryStatus::kReset) {
+    result.status = OdometryStatus::kReset;
+    result.reset_reason = ResetReason::kNonFinite;
+    reset_to_last_good(0);
+    ++counters_.nonfinite_resets;
+    unverified_scans_left_ = params_.filter.consistency_window;
+  }
+}
+
+void LidarInertialOdometry::downgrade_unverified(const Scan& scan, OdometryResult& result) {
+  if (result.status == OdometryStatus::kReset) {
+    // The consistency monitor skips the next `window` scans (their NIS is meaningless against
+    // the re-initialised covariance): nothing vouches for them.
+    unverified_scans_left_ = params_.filter.consistency_window;
+    return;
+  }
+  const bool unverified = unverified_scans_left_ > 0;
+  if (unverified) --unverified_scans_left_;
+  if (result.status != OdometryStatus::kTracking) return;
+  if (scan.suspect) {
+    result.status = OdometryStatus::kDegenerate;
+    ++counters_.flagged_scans;
+  } else if (unverified) {
+    result.status = OdometryStatus::kDegenerate;
+    ++counters_.unverified_scans;
+  }
+}
+
 void LidarInertialOdometry::deskew_features(const Scan& scan, bool corrected) {
   if (!corrected) {
     deskewer_.prepare(extrinsic_);
@@ -328,6 +363,7 @@ OdometryResult LidarInertialOdometry::process_scan(const Scan& scan) {
     inconsistent_run_ = 0;
     result.status = OdometryStatus::kReset;
   } else if (result.reset_reason != ResetReason::kNone) {
+    if (result.reset_reason == ResetReason::kNonFinite) ++counters_.nonfinite_resets;
     reset_to_last_good(scan.end_time - t_prev);
     consistency_.clear();
     inconsistent_run_ = 0;
@@ -350,13 +386,18 @@ OdometryResult LidarInertialOdometry::process_scan(const Scan& scan) {
     consistent_ba_ = filter_.state().ba;
     consistent_bg_ = filter_.state().bg;
   }
+  const bool degenerate = result.status == OdometryStatus::kDegenerate;
+  downgrade_unverified(scan, result);
 
   t = Clock::now();
   deskew_features(scan, true);
   result.timings.deskew_ns += elapsed_ns(t);
 
   t = Clock::now();
+  const Eigen::Isometry3d world_before = world_body_;
+  const Mat6 cov_before = world_cov_;
   compose_and_reanchor(result);
+  guard_world_pose(world_before, cov_before, result);
   if (result.status != OdometryStatus::kReset) last_good_ = filter_.state();
   prepare_next_maps();
   result.timings.composition_ns = elapsed_ns(t);
@@ -367,7 +408,7 @@ OdometryResult LidarInertialOdometry::process_scan(const Scan& scan) {
   result.rms_residual = report.rms_residual;
   result.features.edge_matches = report.edge_matches;
   result.features.plane_matches = report.plane_matches;
-  result.degeneracy.degenerate = result.status == OdometryStatus::kDegenerate;
+  result.degeneracy.degenerate = degenerate;  // the geometry's verdict, not the flags'
   result.degeneracy.directions = report.applied ? report.degenerate_directions : 6;
   result.degeneracy.eigenvalues = report.eigenvalues;
   result.degeneracy.weakest_direction = report.weakest_direction;

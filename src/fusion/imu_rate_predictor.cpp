@@ -40,6 +40,23 @@ ImuSample interpolate(const ImuSample& a, const ImuSample& b, TimeNs t) {
   return s;
 }
 
+bool finite_sample(const ImuSample& s) {
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!std::isfinite(s.accel[i]) || !std::isfinite(s.gyro[i])) return false;
+  }
+  return true;
+}
+
+bool finite_pose(const PublishedPose& p) {
+  return p.p.allFinite() && p.q.coeffs().allFinite() && p.v.allFinite() && p.omega.allFinite() &&
+         p.covariance.allFinite();
+}
+
+bool finite_state(const NavState& n) {
+  return n.p.allFinite() && n.q.coeffs().allFinite() && n.v.allFinite() && n.ba.allFinite() &&
+         n.bg.allFinite() && n.g.allFinite();
+}
+
 }  // namespace
 
 ImuRatePredictor::ImuRatePredictor(const PredictorParams& params)
@@ -65,8 +82,15 @@ void ImuRatePredictor::blend_step(double dt) {
 }
 
 PublishedPose ImuRatePredictor::process_imu(const ImuSample& s) {
+  if (!finite_sample(s)) {
+    ++rejected_samples_;
+    if (size_ == 0) return finite_or_last_good(PublishedPose{});
+    ImuSample held = at(size_ - 1);  // republish at the sample's time, do not integrate
+    held.time = std::max(held.time, s.time);
+    return finite_or_last_good(make_output(held));
+  }
   if (size_ > 0 && s.time <= at(size_ - 1).time) {
-    return make_output(at(size_ - 1));  // out-of-order sample: republish, do not integrate
+    return finite_or_last_good(make_output(at(size_ - 1)));  // out of order: do not integrate
   }
   const bool has_prev = size_ > 0;
   const ImuSample prev = has_prev ? at(size_ - 1) : s;
@@ -75,14 +99,31 @@ PublishedPose ImuRatePredictor::process_imu(const ImuSample& s) {
     propagate(current_, current_.time > prev.time ? interpolate(prev, s, current_.time) : prev, s);
     blend_step(to_seconds(s.time - prev.time));
   }
-  PublishedPose out = make_output(s);
+  PublishedPose out = finite_or_last_good(make_output(s));
   reset_pending_ = false;  // kReset is reported on exactly one published pose
   return out;
+}
+
+PublishedPose ImuRatePredictor::finite_or_last_good(const PublishedPose& out) {
+  if (finite_pose(out)) {
+    last_good_ = out;
+    return out;
+  }
+  ++nonfinite_outputs_;
+  PublishedPose held = last_good_;
+  held.time = out.time;
+  held.reset_counter = out.reset_counter;
+  held.status = have_estimate_ ? PoseStatus::kDegraded : PoseStatus::kInitializing;
+  return held;
 }
 
 void ImuRatePredictor::process_estimate(const NavState& state,
                                         const Eigen::Matrix<double, 6, 6>& covariance,
                                         PoseStatus status, bool reset) {
+  if (!finite_state(state) || !covariance.allFinite()) {
+    ++rejected_estimates_;  // never let a non-finite estimate into the published stream
+    return;
+  }
   NavState n = state;
   // Re-propagate with every buffered sample after the estimate's time.
   std::uint32_t i = 0;
@@ -96,8 +137,9 @@ void ImuRatePredictor::process_estimate(const NavState& state,
     const ImuSample a = (i > 0 && at(i - 1).time <= n.time) ? interpolate(at(i - 1), b, n.time) : b;
     if (a.time < b.time) propagate(n, a, b);
   }
-  const bool snap =
-      !have_estimate_ || reset || (current_.p + offset_p_ - n.p).norm() > params_.snap_distance;
+  const bool finite_now = finite_state(current_) && offset_p_.allFinite() && offset_rot_.allFinite();
+  const bool snap = !have_estimate_ || reset || !finite_now ||
+                    (current_.p + offset_p_ - n.p).norm() > params_.snap_distance;
   if (snap) {
     offset_p_.setZero();
     offset_rot_.setZero();

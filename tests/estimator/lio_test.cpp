@@ -201,6 +201,33 @@ TEST(EstimatorLio, DivergenceIsDetectedAndRecovered) {
   EXPECT_EQ(s.results.back().status, OdometryStatus::kTracking);
 }
 
+TEST(EstimatorLio, NonFiniteStateIsResetAndNotReportedTracking) {
+  // A finite reading that overflows the propagation (the largest double, in m/s^2) makes the
+  // state non-finite: reset from the last good state with its own reason and counter, no
+  // non-finite pose, and the scans the consistency test cannot vouch for are not tracking.
+  const Sequence& seq = courtyard_sequence();
+  LidarInertialOdometry lio(test::to_config(seq.lidar_in_body), ImuNoise{}, test::vlp16_geometry());
+  const TimeNs t_bad = seq.imu[1200].time;
+  const RunSummary s = test::run_lio(seq, lio, [&](ImuSample& imu) {
+    if (imu.time == t_bad) imu.accel = {std::numeric_limits<double>::max(), 0.0, 0.0};
+  });
+  print("overflow", s);
+  EXPECT_EQ(lio.counters().nonfinite_resets, 1u);
+  std::size_t reset_at = s.results.size();
+  for (std::size_t k = 0; k < s.results.size(); ++k) {
+    const auto& r = s.results[k];
+    EXPECT_TRUE(r.pose.matrix().allFinite()) << k;
+    EXPECT_TRUE(r.pose_covariance.allFinite()) << k;
+    if (r.reset_reason == ResetReason::kNonFinite && reset_at == s.results.size()) reset_at = k;
+  }
+  ASSERT_LT(reset_at, s.results.size());
+  const std::uint32_t window = lio.params().filter.consistency_window;
+  for (std::size_t k = reset_at + 1; k <= reset_at + window && k < s.results.size(); ++k) {
+    EXPECT_NE(s.results[k].status, OdometryStatus::kTracking) << k;
+  }
+  EXPECT_GE(lio.counters().unverified_scans, 1u);
+}
+
 TEST(EstimatorLio, InitializesWhileMovingSlowly) {
   SequenceSpec spec;
   spec.duration_s = 4.0;

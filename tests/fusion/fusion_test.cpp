@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "lins/fusion/imu_rate_predictor.hpp"
 #include "tests/support/alloc_counter.hpp"
@@ -142,6 +144,78 @@ TEST(FusionPredictor, NoAllocationInSteadyState) {
       pred.process_estimate(truth_at(t - 100'000'000), small_cov(), PoseStatus::kTracking, false);
   }
   EXPECT_EQ(scope.count(), 0U);
+}
+
+bool finite(const PublishedPose& p) {
+  return p.p.allFinite() && p.q.coeffs().allFinite() && p.v.allFinite() && p.omega.allFinite() &&
+         p.covariance.allFinite();
+}
+
+/// Runs 2 s of the circular drive with an estimate every 100 ms; `poison(k, sample)` may spoil
+/// sample k. Returns every published pose.
+template <typename Poison>
+std::vector<PublishedPose> drive_with(ImuRatePredictor& pred, Poison&& poison) {
+  std::vector<PublishedPose> out;
+  for (int k = 0; k < 800; ++k) {
+    const TimeNs t = kT0 + k * kImuPeriod;
+    ImuSample s = imu_at(t);
+    poison(k, s);
+    out.push_back(pred.process_imu(s));
+    if (k % 40 == 0 && k >= 40) {
+      pred.process_estimate(truth_at(t - 100'000'000), small_cov(), PoseStatus::kTracking, false);
+    }
+  }
+  return out;
+}
+
+TEST(FusionPredictor, NonFiniteSampleIsNotIntegrated) {
+  ImuRatePredictor pred(PredictorParams{});
+  const auto poses = drive_with(pred, [](int k, ImuSample& s) {
+    if (k == 300) s.accel[0] = std::numeric_limits<double>::quiet_NaN();
+    if (k == 500) s.gyro[2] = std::numeric_limits<double>::infinity();
+  });
+  EXPECT_EQ(pred.rejected_samples(), 2U);
+  EXPECT_EQ(pred.nonfinite_outputs(), 0U);
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    ASSERT_TRUE(finite(poses[k])) << k;
+    if (k > 80) {
+      EXPECT_LT((poses[k].p - truth_at(poses[k].time).p).norm(), 0.02) << k;
+    }
+  }
+}
+
+TEST(FusionPredictor, NonFinitePoseIsNeverPublishedAsTracking) {
+  // A finite sample that overflows the propagation (the largest double, in m/s^2; the front
+  // end drops anything beyond the sensor's range first): the predictor holds the last finite
+  // pose, degraded, until the estimates are newer than the bad sample.
+  ImuRatePredictor pred(PredictorParams{});
+  const auto poses = drive_with(pred, [](int k, ImuSample& s) {
+    const double big = std::numeric_limits<double>::max();
+    if (k == 300) s.accel = {big, big, big};
+  });
+  EXPECT_GT(pred.nonfinite_outputs(), 0U);
+  std::size_t degraded = 0;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    ASSERT_TRUE(finite(poses[k])) << k;
+    if (poses[k].status == PoseStatus::kDegraded) ++degraded;
+  }
+  EXPECT_EQ(degraded, pred.nonfinite_outputs());
+  EXPECT_EQ(poses.back().status, PoseStatus::kTracking);  // once the bad sample left the ring
+}
+
+TEST(FusionPredictor, NonFiniteEstimateIsIgnored) {
+  ImuRatePredictor pred(PredictorParams{});
+  (void)drive_with(pred, [](int, ImuSample&) {});
+  NavState bad = truth_at(kT0 + 790 * kImuPeriod);
+  bad.p.x() = std::numeric_limits<double>::quiet_NaN();
+  pred.process_estimate(bad, small_cov(), PoseStatus::kTracking, false);
+  Eigen::Matrix<double, 6, 6> cov = small_cov();
+  cov(2, 2) = std::numeric_limits<double>::infinity();
+  pred.process_estimate(truth_at(kT0 + 790 * kImuPeriod), cov, PoseStatus::kTracking, false);
+  EXPECT_EQ(pred.rejected_estimates(), 2U);
+  const PublishedPose out = pred.process_imu(imu_at(kT0 + 800 * kImuPeriod));
+  EXPECT_TRUE(finite(out));
+  EXPECT_LT((out.p - truth_at(out.time).p).norm(), 0.02);
 }
 
 }  // namespace

@@ -13,6 +13,8 @@ if(TARGET lins-sim AND TARGET linsd AND TARGET lins-eval AND TARGET lins-decode)
       estimator_faults_test.cpp
       bad_input_test.cpp
       determinism_test.cpp
+      input_sanity_test.cpp
+      stream_integrity_test.cpp
     LIBS lins_io lins_velodyne lins_xsens)
   target_compile_definitions(reliability_test PRIVATE
     LINS_SIM_EXE="$<TARGET_FILE:lins-sim>"

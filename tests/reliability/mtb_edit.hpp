@@ -18,6 +18,13 @@ struct XbusSpan {
 /// Frames of a clean Xbus byte stream (stops at the first byte that does not start a frame).
 std::vector<XbusSpan> split_xbus(const std::vector<std::uint8_t>& bytes);
 
+/// Overwrites component `index` of the MTData2 data item of type `xdi_type` (precision and
+/// coordinate bits ignored, e.g. 0x4020 Acceleration, 0x8020 RateOfTurn; float32 or float64)
+/// in `frame` with `value`, and fixes the frame's checksum: a well-formed frame carrying a
+/// value no sensor sends. False when the frame holds no such float item.
+bool set_mtdata2_value(std::vector<std::uint8_t>& bytes, const XbusSpan& frame,
+                       std::uint16_t xdi_type, std::size_t index, double value);
+
 std::vector<std::uint8_t> read_bytes(const std::filesystem::path& path);
 void write_bytes(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes);
 

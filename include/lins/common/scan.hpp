@@ -17,6 +17,9 @@ struct Scan {
   std::uint32_t packets = 0;       ///< packets that contributed
   std::uint32_t missing_packets = 0;  ///< estimated from azimuth / time gaps
   std::uint16_t pool_index = 0;    ///< which pool buffer holds the points
+  /// The front end rejected packets during this scan or within lidar.integrity_hold_s before
+  /// its end (forged / interleaved stream): its estimate is published degraded, not tracking.
+  bool suspect = false;
   std::span<LidarPoint> points;    ///< time_ns relative to start_time
 };
 

@@ -35,6 +35,8 @@ struct LidarConfig {
   std::uint32_t max_returns = 2;                  ///< lidar.max_returns: returns per firing the pool is sized for (1|2)
   double max_scan_duration_s = 0.3;               ///< lidar.max_scan_duration_s: force a cut after this, s (> 1 rev at 300 rpm)
   double max_clock_offset_s = 0.25;               ///< lidar.max_clock_offset_s: |sensor - receive| above this = not GPS locked, s
+  double max_packet_rate_factor = 1.5;            ///< lidar.max_packet_rate_factor: x the model's physical packet rate before packets are rejected
+  double integrity_hold_s = 1.0;                  ///< lidar.integrity_hold_s: scans stay flagged (degraded) this long after a rejected packet, s
 
   bool operator==(const LidarConfig&) const = default;
 };
@@ -56,6 +58,8 @@ struct ImuConfig {
   double clock_segment_s = 1.0;         ///< imu.clock_segment_s: offset-estimator segment (min per segment), s
   std::uint32_t clock_segments = 16;    ///< imu.clock_segments: segments in the drift fit (history = product)
   double clock_jump_s = 0.5;            ///< imu.clock_jump_s: offset change treated as a device reset / clock step, s
+  double max_acceleration = 16.0 * 9.80665;          ///< imu.max_acceleration, m/s^2: larger |component| = not a measurement (MTi +-16 g)
+  double max_angular_rate = 34.906585039886591;      ///< imu.max_angular_rate, rad/s: larger |component| = not a measurement (MTi +-2000 deg/s)
   ImuNoise noise;
 
   bool operator==(const ImuConfig&) const = default;

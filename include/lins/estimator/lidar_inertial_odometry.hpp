@@ -37,6 +37,9 @@ struct EstimatorCounters {
   std::uint64_t insufficient_scans = 0;  ///< too few correspondences: IMU only
   std::uint64_t resets = 0;
   std::uint64_t inconsistency_resets = 0;  ///< of the resets: inconsistent_reset_scans in a row
+  std::uint64_t nonfinite_resets = 0;  ///< of the resets: NaN / inf in the state, covariance or pose
+  std::uint64_t unverified_scans = 0;  ///< after a reset, while the NIS test settles: degraded
+  std::uint64_t flagged_scans = 0;     ///< scans the front end flagged (Scan::suspect): degraded
   std::uint64_t rejected_scans = 0;  ///< time order violations
 };
 
@@ -68,6 +71,13 @@ class LidarInertialOdometry {
   void reset_to_last_good(TimeNs dt_ns);
   void deskew_features(const Scan& scan, bool corrected);
   void compose_and_reanchor(OdometryResult& result);
+  /// Composition with a non-finite result (never expected): the world pose and covariance of
+  /// the previous scan are kept and the scan is reported as a non-finite reset.
+  void guard_world_pose(const Eigen::Isometry3d& before, const Mat6& cov_before,
+                        OdometryResult& result);
+  /// Tracking only when nothing argues against it: a flagged scan (rejected packets) or one of
+  /// the consistency_window scans after a reset (untested by the NIS monitor) is degraded.
+  void downgrade_unverified(const Scan& scan, OdometryResult& result);
   void prepare_next_maps();
   void fill_result(OdometryResult& result) const;
 
@@ -93,6 +103,7 @@ class LidarInertialOdometry {
   Vec3 consistent_ba_ = Vec3::Zero();  ///< biases after the last scan that passed the NIS test
   Vec3 consistent_bg_ = Vec3::Zero();
   std::uint32_t inconsistent_run_ = 0;  ///< inconsistent scans in a row
+  std::uint32_t unverified_scans_left_ = 0;  ///< scans after a reset the NIS test skips
   Eigen::Isometry3d world_body_ = Eigen::Isometry3d::Identity();  ///< x_w^{b_k} (as T_w_b)
   Mat6 world_cov_ = Mat6::Zero();
   RelativeMotion last_motion_;

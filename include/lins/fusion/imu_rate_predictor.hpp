@@ -41,7 +41,9 @@ class ImuRatePredictor {
  public:
   explicit ImuRatePredictor(const PredictorParams& params);
 
-  /// Adds an IMU sample and returns the pose to publish for its time.
+  /// Adds an IMU sample and returns the pose to publish for its time. Never a non-finite pose:
+  /// a NaN / inf sample is not integrated, and a pose that still comes out non-finite is
+  /// replaced by the last finite one with status kDegraded (counted).
   PublishedPose process_imu(const ImuSample& s);
 
   /// A new estimate valid at state.time (<= the newest IMU sample). `status` is kTracking or
@@ -50,6 +52,12 @@ class ImuRatePredictor {
                         PoseStatus status, bool reset);
 
   [[nodiscard]] std::uint64_t estimates_too_old() const noexcept { return too_old_; }
+  /// NaN / inf IMU samples ignored (the front end drops them first; this is the last line).
+  [[nodiscard]] std::uint64_t rejected_samples() const noexcept { return rejected_samples_; }
+  /// Estimates with a non-finite state or covariance, ignored.
+  [[nodiscard]] std::uint64_t rejected_estimates() const noexcept { return rejected_estimates_; }
+  /// Poses that came out non-finite: the last finite one was published instead, degraded.
+  [[nodiscard]] std::uint64_t nonfinite_outputs() const noexcept { return nonfinite_outputs_; }
 
  private:
   [[nodiscard]] const ImuSample& at(std::uint32_t i) const {
@@ -58,6 +66,8 @@ class ImuRatePredictor {
   void push(const ImuSample& s);
   void blend_step(double dt);
   [[nodiscard]] PublishedPose make_output(const ImuSample& s) const;
+  /// `out` when every value is finite; otherwise the last finite pose at out.time, degraded.
+  [[nodiscard]] PublishedPose finite_or_last_good(const PublishedPose& out);
 
   PredictorParams params_;
   std::vector<ImuSample> ring_;
@@ -74,6 +84,10 @@ class ImuRatePredictor {
   std::uint32_t reset_counter_ = 0;
   bool reset_pending_ = false;
   std::uint64_t too_old_ = 0;
+  PublishedPose last_good_;  ///< the newest finite published pose
+  std::uint64_t rejected_samples_ = 0;
+  std::uint64_t rejected_estimates_ = 0;
+  std::uint64_t nonfinite_outputs_ = 0;
 };
 
 }  // namespace lins::fusion
