@@ -8,6 +8,7 @@ namespace {
 
 constexpr double kFullTurnCdeg = 36000.0;
 constexpr double kBucketPackets = 8.0;  ///< burst of in-grid packets tolerated at once
+constexpr double kMinRateBound = 1e-6;  ///< cdeg/ns (0.3 % of 600 rpm): spin-up from rest
 constexpr double kLatencyDrift = 1e-3;  ///< s/s: sensor clock drift against the receive clock
 
 /// Angle difference wrapped to [-180, 180) deg, in centidegrees.
@@ -39,7 +40,8 @@ TimeNs LidarStreamIntegrity::sensor_ns(const LidarStamp& s, const Anchor& ref) c
 }
 
 IntegrityVerdict LidarStreamIntegrity::continues(const Anchor& a, TimeNs t, double azimuth,
-                                                 const PacketSummary& p) const noexcept {
+                                                 const PacketSummary& p,
+                                                 bool check_azimuth) const noexcept {
   const TimeNs dt = t - a.sensor;
   const double period = period_ns_ > 0.0 ? period_ns_ : std::max<double>(p.duration_ns, 1.0);
   const double k = std::round(static_cast<double>(dt) / period);
@@ -53,10 +55,11 @@ IntegrityVerdict LidarStreamIntegrity::continues(const Anchor& a, TimeNs t, doub
   // (receive - stamp) is not below the stream's minimum. The next packet itself is not tested,
   // so a step of the receive clock (latency drops once) is taken in.
   if (k >= 2.0 && have_latency_ &&
-      p.receive_time - t < min_latency_ns_ - params_.receive_slack_ns) {
+      static_cast<double>(p.receive_time - t - min_latency_ns_) <
+          -params_.receive_slack_periods * period) {
     return IntegrityVerdict::kRejectedInterleaved;
   }
-  if (have_rate_) {
+  if (check_azimuth && have_rate_) {
     const double turn = rate_cdeg_per_ns_ * static_cast<double>(dt);
     const double tolerance =
         params_.azimuth_tolerance_cdeg + params_.azimuth_rate_tolerance * std::abs(turn);
@@ -88,15 +91,22 @@ void LidarStreamIntegrity::follow(Anchor& a, TimeNs t, double azimuth, const Pac
   const double period = period_ns_ > 0.0 ? period_ns_ : std::max<double>(p.duration_ns, 1.0);
   const auto gap = static_cast<double>(dt);
   if (learn && gap <= 3.0 * period) {
-    const double rate = wrap_cdeg(azimuth - a.azimuth) / gap;
+    // A motor's rate changes slowly: one packet moves the estimate by at most 5 % / 16, so the
+    // rare forgery inside the tolerances cannot drag it (the real packets pull it back).
+    double rate = wrap_cdeg(azimuth - a.azimuth) / gap;
+    if (have_rate_) {
+      const double bound = 0.05 * std::abs(rate_cdeg_per_ns_) + kMinRateBound;
+      rate = std::clamp(rate, rate_cdeg_per_ns_ - bound, rate_cdeg_per_ns_ + bound);
+    }
     rate_cdeg_per_ns_ = have_rate_ ? rate_cdeg_per_ns_ + (rate - rate_cdeg_per_ns_) / 16.0 : rate;
     have_rate_ = true;
   }
   if (learn && gap > 0.5 * period && gap < 1.5 * period) {
     period_ns_ = period_ns_ > 0.0 ? period_ns_ + (gap - period_ns_) / 16.0 : gap;
   }
-  if (learn) {
-    // The latency floor follows a drop at once and may rise by kLatencyDrift per second.
+  if (learn && gap < 1.5 * period) {
+    // The latency floor, from the packets that simply continue the stream (a jump ahead may
+    // be a forgery that got through): follows a drop at once, rises by kLatencyDrift per s.
     const TimeNs latency = p.receive_time - t;
     const auto rise = static_cast<TimeNs>(kLatencyDrift * static_cast<double>(dt));
     min_latency_ns_ = have_latency_ ? std::min(latency, min_latency_ns_ + rise) : latency;
@@ -110,9 +120,16 @@ void LidarStreamIntegrity::follow(Anchor& a, TimeNs t, double azimuth, const Pac
 void LidarStreamIntegrity::track_candidate(TimeNs t, double azimuth,
                                            const PacketSummary& p) noexcept {
   if (candidate_.valid && t > candidate_.sensor &&
-      continues(candidate_, t, azimuth, p) == IntegrityVerdict::kAccepted) {
+      continues(candidate_, t, azimuth, p, false) == IntegrityVerdict::kAccepted) {
     follow(candidate_, t, azimuth, p, false);
     ++candidate_run_;
+    return;
+  }
+  // Junk between the candidate's packets does not end it; only its silence does.
+  const auto stale_after = static_cast<TimeNs>(kCandidateSilencePackets) *
+                           static_cast<TimeNs>(std::max<std::uint32_t>(p.duration_ns, 1U));
+  if (candidate_.valid && p.receive_time - candidate_.receive <= stale_after &&
+      p.receive_time >= candidate_.receive) {
     return;
   }
   candidate_ = Anchor{true, t, azimuth, p.receive_time};
@@ -147,11 +164,19 @@ IntegrityVerdict LidarStreamIntegrity::check(const PacketSummary& p) {
     ++stats_.accepted;
     return IntegrityVerdict::kAccepted;
   }
-  IntegrityVerdict v = continues(stream_, t, azimuth, p);
+  IntegrityVerdict v = continues(stream_, t, azimuth, p, true);
+  if (v != IntegrityVerdict::kAccepted && previous_.valid &&
+      continues(previous_, t, azimuth, p, true) == IntegrityVerdict::kAccepted) {
+    // It continues the anchor before the last step: that step was a forgery that got through.
+    stream_ = previous_;
+    ++stats_.rewinds;
+    v = IntegrityVerdict::kAccepted;
+  }
   if (v == IntegrityVerdict::kAccepted && !take_token(t, p.duration_ns)) {
     v = IntegrityVerdict::kRejectedRate;
   }
   if (v == IntegrityVerdict::kAccepted) {
+    if (t > stream_.sensor) previous_ = stream_;
     follow(stream_, t, azimuth, p, true);
     ++stats_.accepted;
     return v;
@@ -161,6 +186,8 @@ IntegrityVerdict LidarStreamIntegrity::check(const PacketSummary& p) {
     // The anchored stream fell silent while a coherent one went on: a clock step or a
     // restart of the sensor, not an interleaved second stream. Follow it.
     stream_ = candidate_;
+    previous_ = Anchor{};
+    have_rate_ = false;  // relearnt on the new stream (the old one may have been a stopped motor)
     min_latency_ns_ = candidate_.receive - candidate_.sensor;
     candidate_ = Anchor{};
     candidate_run_ = 0;

@@ -72,13 +72,13 @@ TEST(LidarStreamIntegrity, ForgedPacketsInterleavedWithTheStreamAreRejected) {
   std::uint32_t seed = 7;
   std::uint64_t forged = 0;
   std::uint64_t real_rejected = 0;
-  for (std::int64_t n = 0; n < 3000; ++n) {
+  for (std::int64_t n = 0; n < 10000; ++n) {  // 13 s
     const PacketSummary real = real_packet(n);
     if (g.check(real) != IntegrityVerdict::kAccepted) ++real_rejected;
     if (n < 20) continue;
     for (int k = 0; k < 60; ++k) {  // 60 forgeries per real packet (45 000 packets/s)
       // A copy of another packet of the stream, restamped within +-50 ms of now.
-      PacketSummary f = real_packet(static_cast<std::int64_t>(lcg(seed) % 3000U));
+      PacketSummary f = real_packet(static_cast<std::int64_t>(lcg(seed) % 10000U));
       const std::int64_t shift_us = static_cast<std::int64_t>(lcg(seed) % 100'000U) - 50'000;
       f.stamp.us_past_hour = static_cast<std::uint32_t>(
           static_cast<std::int64_t>(real.stamp.us_past_hour) + shift_us);
@@ -88,8 +88,9 @@ TEST(LidarStreamIntegrity, ForgedPacketsInterleavedWithTheStreamAreRejected) {
     }
   }
   EXPECT_EQ(real_rejected, 0U);
-  // A forgery passes only by landing on the firing grid, within the receive slack and on the
-  // predicted azimuth at once (about 3e-4 of them, measured).
+  // A forgery passes only by landing on the firing grid, within the latency floor and on the
+  // predicted azimuth at once (about 1e-4 of them, measured), and the real stream is never
+  // lost to one that did.
   EXPECT_GE(static_cast<double>(g.stats().rejected()), 0.995 * static_cast<double>(forged));
   EXPECT_GT(g.stats().rejected_interleaved, 0U);
   EXPECT_GT(g.stats().rejected_backwards, 0U);

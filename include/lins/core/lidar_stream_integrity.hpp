@@ -12,9 +12,12 @@
 //    interleaved (a second stream, or a copy of another packet).
 //  - rate: accepted packets at most max_rate_factor x the physical rate (1 / packet duration),
 //    a token bucket in sensor time; beyond = rejected (rate).
+// A forgery that passes all of this moves the anchor; a real packet that then fails against
+// the anchor but continues the one before it rewinds the anchor (counted in `rewinds`).
 // A real discontinuity (clock step, sensor restart) is followed: when the anchored stream has
-// been silent while kSwitchPackets rejected packets formed a coherent stream of their own, that
-// stream becomes the anchor (counted in `switches`). No allocation, no I/O.
+// been silent while kSwitchPackets rejected packets formed a coherent stream of their own
+// (junk in between ignored), that stream becomes the anchor (counted in `switches`). No
+// allocation, no I/O.
 #pragma once
 
 #include <cstdint>
@@ -32,9 +35,9 @@ struct LidarStreamIntegrityParams {
   double azimuth_tolerance_cdeg = 50.0;
   double azimuth_rate_tolerance = 0.02;
   /// A packet two or more periods ahead of the anchor may have a latency (receive - stamp) at
-  /// most this much below the stream's minimum (a real one never has less: delays only add).
-  /// Below one VLP-16 period, so a forgery can get at most one slot ahead of the real stream.
-  TimeNs receive_slack_ns = 1 * kNsPerMs;
+  /// most this many packet periods below the stream's minimum: a real one has less only when
+  /// it overtook its predecessor (one period). Further ahead of the receive clock = forged.
+  double receive_slack_periods = 1.5;
 };
 
 enum class IntegrityVerdict : std::uint8_t {
@@ -50,6 +53,7 @@ struct LidarStreamIntegrityStats {
   std::uint64_t rejected_interleaved = 0;
   std::uint64_t rejected_backwards = 0;
   std::uint64_t switches = 0;  ///< the anchored stream was replaced by a coherent new one
+  std::uint64_t rewinds = 0;   ///< the anchor went back over a forgery that had got through
   [[nodiscard]] std::uint64_t rejected() const noexcept {
     return rejected_rate + rejected_interleaved + rejected_backwards;
   }
@@ -68,6 +72,7 @@ class LidarStreamIntegrity {
   static constexpr int kReorderPackets = 8;
   static constexpr int kSwitchPackets = 16;
   static constexpr int kGridPackets = 32;
+  static constexpr int kCandidateSilencePackets = 8;
 
   explicit LidarStreamIntegrity(const LidarStreamIntegrityParams& params = {});
 
@@ -83,15 +88,19 @@ class LidarStreamIntegrity {
     TimeNs receive = 0;
   };
   [[nodiscard]] TimeNs sensor_ns(const LidarStamp& s, const Anchor& reference) const noexcept;
+  /// `check_azimuth` false for the candidate stream: its rate is not known.
   [[nodiscard]] IntegrityVerdict continues(const Anchor& a, TimeNs t, double azimuth,
-                                           const PacketSummary& p) const noexcept;
+                                           const PacketSummary& p,
+                                           bool check_azimuth) const noexcept;
   [[nodiscard]] bool take_token(TimeNs t, std::uint32_t duration_ns) noexcept;
+  /// Moves `a` onto an accepted packet; `learn`: the main stream's rate, period and latency.
   void follow(Anchor& a, TimeNs t, double azimuth, const PacketSummary& p, bool learn) noexcept;
   void track_candidate(TimeNs t, double azimuth, const PacketSummary& p) noexcept;
   IntegrityVerdict reject(IntegrityVerdict v) noexcept;
 
   LidarStreamIntegrityParams params_;
   Anchor stream_;
+  Anchor previous_;        ///< the anchor before its last step forward
   Anchor candidate_;       ///< the latest rejected packets, if they form a stream of their own
   int candidate_run_ = 0;  ///< coherent packets in the candidate stream
   std::uint64_t accepted_at_candidate_ = 0;  ///< stats_.accepted when the candidate began
