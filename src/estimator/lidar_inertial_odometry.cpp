@@ -187,12 +187,22 @@ ResetReason LidarInertialOdometry::check_divergence(const UpdateReport& report) 
   return ResetReason::kNone;
 }
 
+StateCov LidarInertialOdometry::reset_covariance(TimeNs dt_ns) const {
+  // The start value, plus the guessed scan motion's own uncertainty (constant velocity known
+  // to init_velocity_std_moving): composed into the world covariance, so the published
+  // covariance grows with every reset instead of claiming the accuracy from before it.
+  StateCov p = initial_cov_;
+  const double sp = params_.filter.init_velocity_std_moving * to_seconds(dt_ns);
+  p.block<3, 3>(kIdxP, kIdxP) += sp * sp * Mat3::Identity();
+  return p;
+}
+
 void LidarInertialOdometry::reset_to_last_good(TimeNs dt_ns) {
   // Constant-velocity motion from the last good state, its uncertainty back to the start value.
   LocalState x = last_good_;
   x.p = last_good_.v * to_seconds(dt_ns);
   x.q.setIdentity();
-  filter_.reset(x, initial_cov_);
+  filter_.reset(x, reset_covariance(dt_ns));
   ++counters_.resets;
 }
 
@@ -204,7 +214,7 @@ void LidarInertialOdometry::reset_to_consistent_biases(TimeNs dt_ns) {
   x.q.setIdentity();
   x.ba = consistent_ba_;
   x.bg = consistent_bg_;
-  filter_.reset(x, initial_cov_);
+  filter_.reset(x, reset_covariance(dt_ns));
   ++counters_.resets;
   ++counters_.inconsistency_resets;
 }

@@ -212,7 +212,10 @@ TEST(EstimatorLio, NonFiniteStateIsResetAndNotReportedTracking) {
     if (imu.time == t_bad) imu.accel = {std::numeric_limits<double>::max(), 0.0, 0.0};
   });
   print("overflow", s);
-  EXPECT_EQ(lio.counters().nonfinite_resets, 1u);
+  // The sample is used twice (interpolated at one scan end, integrated in the next scan):
+  // each time a reset of its own kind, and no other.
+  EXPECT_GE(lio.counters().nonfinite_resets, 1u);
+  EXPECT_EQ(lio.counters().resets, lio.counters().nonfinite_resets);
   std::size_t reset_at = s.results.size();
   for (std::size_t k = 0; k < s.results.size(); ++k) {
     const auto& r = s.results[k];
@@ -221,6 +224,14 @@ TEST(EstimatorLio, NonFiniteStateIsResetAndNotReportedTracking) {
     if (r.reset_reason == ResetReason::kNonFinite && reset_at == s.results.size()) reset_at = k;
   }
   ASSERT_LT(reset_at, s.results.size());
+  ASSERT_GT(reset_at, 0u);
+  // The published covariance follows: the reset scan's guessed motion (constant velocity,
+  // init_velocity_std_moving = 2 m/s over ~0.1 s) adds about (0.2 m)^2 per axis.
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_GT(s.results[reset_at].pose_covariance(a, a),
+              s.results[reset_at - 1].pose_covariance(a, a) + 0.5 * 0.2 * 0.2)
+        << a;
+  }
   const std::uint32_t window = lio.params().filter.consistency_window;
   for (std::size_t k = reset_at + 1; k <= reset_at + window && k < s.results.size(); ++k) {
     EXPECT_NE(s.results[k].status, OdometryStatus::kTracking) << k;

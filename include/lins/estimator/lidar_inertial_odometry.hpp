@@ -69,6 +69,7 @@ class LidarInertialOdometry {
   [[nodiscard]] ResetReason check_divergence(const UpdateReport& report) const;
   void reset_to_consistent_biases(TimeNs dt_ns);
   void reset_to_last_good(TimeNs dt_ns);
+  [[nodiscard]] StateCov reset_covariance(TimeNs dt_ns) const;
   void deskew_features(const Scan& scan, bool corrected);
   void compose_and_reanchor(OdometryResult& result);
   /// Composition with a non-finite result (never expected): the world pose and covariance of
