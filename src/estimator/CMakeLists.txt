@@ -9,6 +9,7 @@ add_library(lins_estimator STATIC
   imu_initializer.cpp
   imu_propagation.cpp
   lidar_inertial_odometry.cpp
+  lidar_inertial_odometry_resets.cpp
   robocentric_ieskf.cpp
   segmentation.cpp
   lidar_residuals.cpp

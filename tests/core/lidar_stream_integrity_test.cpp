@@ -109,6 +109,19 @@ TEST(LidarStreamIntegrity, SinglePacketFromThePastIsRejectedAndTheStreamGoesOn) 
   EXPECT_EQ(g.stats().rejected_backwards, 1U);
 }
 
+TEST(LidarStreamIntegrity, AzimuthJumpingBackAndForthIsASecondStream) {
+  LidarStreamIntegrity g;
+  for (std::int64_t n = 0; n < 100; ++n) ASSERT_EQ(g.check(real_packet(n)), IntegrityVerdict::kAccepted);
+  // On the grid and in time, but its azimuth is 90 deg behind the rotation: another stream.
+  PacketSummary other = real_packet(100);
+  other.azimuth_cdeg = static_cast<std::uint16_t>((other.azimuth_cdeg + 27000) % 36000);
+  EXPECT_EQ(g.check(other), IntegrityVerdict::kRejectedInterleaved);
+  for (std::int64_t n = 100; n < 200; ++n) {
+    ASSERT_EQ(g.check(real_packet(n)), IntegrityVerdict::kAccepted) << n;
+  }
+  EXPECT_EQ(g.stats().rejected_interleaved, 1U);
+}
+
 TEST(LidarStreamIntegrity, PacketStampedAheadOfTheReceiveClockIsRejected) {
   LidarStreamIntegrity g;
   for (std::int64_t n = 0; n < 100; ++n) ASSERT_EQ(g.check(real_packet(n)), IntegrityVerdict::kAccepted);
