@@ -1,7 +1,9 @@
 // The sensor front ends of the daemon, as plain objects (no threads, no I/O):
-//  LidarFrontEnd: datagram -> Vlp16Decoder | Rs16Decoder -> LidarClock -> ScanAssembler -> Scan
-//  ImuFrontEnd:   serial bytes -> XbusFramer -> decode_mtdata2 -> ImuClock -> ImuSample
-// Bad input is counted, never thrown.
+//  LidarFrontEnd: datagram -> Vlp16Decoder | Rs16Decoder -> LidarStreamIntegrity -> LidarClock
+//                 -> ScanAssembler -> Scan (flagged `suspect` while packets are rejected)
+//  ImuFrontEnd:   serial bytes -> XbusFramer -> decode_mtdata2 -> range check -> ImuClock
+//                 -> ImuSample
+// Bad input is counted, never thrown (docs/reliability.md, "Input sanity and stream integrity").
 #pragma once
 
 #include <cstdint>
