@@ -174,41 +174,6 @@ OdometryResult LidarInertialOdometry::try_initialize(const Scan& scan, OdometryR
   return result;
 }
 
-ResetReason LidarInertialOdometry::check_divergence(const UpdateReport& report) const {
-  const LocalState& x = filter_.state();
-  const StateCov& p = filter_.covariance();
-  const FilterParams& fp = params_.filter;
-  if (!all_finite(x) || !p.allFinite()) return ResetReason::kNonFinite;
-  if (x.v.norm() > fp.max_speed || x.p.norm() > fp.max_step_translation) {
-    return ResetReason::kExcessiveMotion;
-  }
-  if (report.applied && report.rms_residual > fp.max_rms_residual) return ResetReason::kResidual;
-  if (p.diagonal().maxCoeff() > fp.max_covariance) return ResetReason::kCovariance;
-  return ResetReason::kNone;
-}
-
-void LidarInertialOdometry::reset_to_last_good(TimeNs dt_ns) {
-  // Constant-velocity motion from the last good state, its uncertainty back to the start value.
-  LocalState x = last_good_;
-  x.p = last_good_.v * to_seconds(dt_ns);
-  x.q.setIdentity();
-  filter_.reset(x, initial_cov_);
-  ++counters_.resets;
-}
-
-void LidarInertialOdometry::reset_to_consistent_biases(TimeNs dt_ns) {
-  // A persistent lidar / IMU disagreement drags the biases (and through them the attitude)
-  // away: restart from the last good state with the biases of the last consistent scan.
-  LocalState x = last_good_;
-  x.p = last_good_.v * to_seconds(dt_ns);
-  x.q.setIdentity();
-  x.ba = consistent_ba_;
-  x.bg = consistent_bg_;
-  filter_.reset(x, initial_cov_);
-  ++counters_.resets;
-  ++counters_.inconsistency_resets;
-}
-
 void LidarInertialOdometry::deskew_features(const Scan& scan, bool corrected) {
   if (!corrected) {
     deskewer_.prepare(extrinsic_);
@@ -328,6 +293,7 @@ OdometryResult LidarInertialOdometry::process_scan(const Scan& scan) {
     inconsistent_run_ = 0;
     result.status = OdometryStatus::kReset;
   } else if (result.reset_reason != ResetReason::kNone) {
+    if (result.reset_reason == ResetReason::kNonFinite) ++counters_.nonfinite_resets;
     reset_to_last_good(scan.end_time - t_prev);
     consistency_.clear();
     inconsistent_run_ = 0;
@@ -350,13 +316,18 @@ OdometryResult LidarInertialOdometry::process_scan(const Scan& scan) {
     consistent_ba_ = filter_.state().ba;
     consistent_bg_ = filter_.state().bg;
   }
+  const bool degenerate = result.status == OdometryStatus::kDegenerate;
+  downgrade_unverified(scan, result);
 
   t = Clock::now();
   deskew_features(scan, true);
   result.timings.deskew_ns += elapsed_ns(t);
 
   t = Clock::now();
+  const Eigen::Isometry3d world_before = world_body_;
+  const Mat6 cov_before = world_cov_;
   compose_and_reanchor(result);
+  guard_world_pose(world_before, cov_before, result);
   if (result.status != OdometryStatus::kReset) last_good_ = filter_.state();
   prepare_next_maps();
   result.timings.composition_ns = elapsed_ns(t);
@@ -367,7 +338,7 @@ OdometryResult LidarInertialOdometry::process_scan(const Scan& scan) {
   result.rms_residual = report.rms_residual;
   result.features.edge_matches = report.edge_matches;
   result.features.plane_matches = report.plane_matches;
-  result.degeneracy.degenerate = result.status == OdometryStatus::kDegenerate;
+  result.degeneracy.degenerate = degenerate;  // the geometry's verdict, not the flags'
   result.degeneracy.directions = report.applied ? report.degenerate_directions : 6;
   result.degeneracy.eigenvalues = report.eigenvalues;
   result.degeneracy.weakest_direction = report.weakest_direction;
