@@ -5,9 +5,11 @@
 #include <atomic>
 #include <csignal>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <thread>
 
+#include "atomic_file.hpp"
 #include "drivers/xsens/xsens_device_configurator.hpp"
 #include "lins/io/serial_source.hpp"
 #include "lins/io/udp_source.hpp"
@@ -20,7 +22,10 @@ namespace {
 std::atomic<bool> g_stop{false};
 static_assert(std::atomic<bool>::is_always_lock_free, "used from a signal handler");
 
-extern "C" void on_stop_signal(int /*sig*/) {
+std::atomic<int> g_stop_signal{0};  ///< the signal that asked for the stop (for the log)
+
+extern "C" void on_stop_signal(int sig) {
+  g_stop_signal.store(sig, std::memory_order_relaxed);
   g_stop.store(true, std::memory_order_release);
 }
 
@@ -67,9 +72,8 @@ class ConfiguredSerial final : public io::Source {
     was_open_ = open;
     if (!open || reported_) return st;
     if (st == io::ReadStatus::kOk) {
-      framer_.push(out.data, [this](const xsens::XbusFrame& f) {
-        configurator_.on_frame(f, steady_now());
-      });
+      framer_.push(out.data,
+                   [this](const xsens::XbusFrame& f) { configurator_.on_frame(f, steady_now()); });
     }
     configurator_.on_time(steady_now());
     const ByteSpan cmd = configurator_.take_output();
@@ -105,11 +109,10 @@ class ConfiguredSerial final : public io::Source {
 /// Writes the map next to `path` and renames it over `path`, so a crash while writing never
 /// leaves a truncated map behind. False (logged) on failure.
 bool save_map(const EstimationChain& chain, const std::filesystem::path& path) {
-  std::filesystem::path tmp = path;
-  tmp += ".tmp";
+  const std::filesystem::path tmp = staging_path(path);
   try {
     const auto n = chain.mapper().save_map(tmp);
-    std::filesystem::rename(tmp, path);
+    commit_staged(tmp, path);
     spdlog::info("linsd: saved {} map points to {}", n, path.string());
     return true;
   } catch (const std::exception& e) {
@@ -121,8 +124,11 @@ bool save_map(const EstimationChain& chain, const std::filesystem::path& path) {
 }  // namespace
 
 int run_live(const CliOptions& o, const Config& c) {
+  // SIGHUP (terminal hang-up, a closed ssh session) stops cleanly like SIGTERM: the map is
+  // saved. Nothing is reloaded (the unit has no ExecReload). SIGPIPE is ignored in main().
   std::signal(SIGTERM, on_stop_signal);
   std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGHUP, on_stop_signal);
   std::signal(SIGUSR1, on_save_signal);
   pipeline::SystemdNotifier notifier;
   pipeline::PosePublisher publisher(publisher_config(c.output));
@@ -164,6 +170,14 @@ int run_live(const CliOptions& o, const Config& c) {
                           if (!state_dir.empty()) saved = save_map(chain, state_dir / "map.pcd");
                         });
   notifier.stopping();
+  stats.set_counter("publisher.sent", publisher.stats().sent);
+  stats.set_counter("publisher.status_sent", publisher.stats().status_sent);
+  stats.set_counter("publisher.heartbeats", publisher.stats().heartbeats);
+  stats.set_counter("publisher.would_block", publisher.stats().would_block);
+  stats.set_counter("publisher.send_errors", publisher.stats().send_errors);
+  if (const int sig = g_stop_signal.load(std::memory_order_relaxed); sig != 0) {
+    spdlog::info("linsd: stop requested by signal {} ({})", sig, sigabbrev_np(sig));
+  }
   spdlog::info("linsd: stopped: {}", stats.summary());
   return saved ? 0 : 1;
 }

@@ -2,6 +2,7 @@
 // configuration check (--check-config). See docs/daemon.md.
 #include <spdlog/spdlog.h>
 
+#include <csignal>
 #include <iostream>
 
 #include "check_config.hpp"
@@ -13,6 +14,9 @@
 
 int main(int argc, char** argv) {
   using namespace lins::app;
+  // A closed stdout/stderr pipe (`linsd run ... | head`) is a failed write, never a silent
+  // death: the daemon keeps estimating and publishing, and still saves its map at the stop.
+  std::signal(SIGPIPE, SIG_IGN);
   CliOptions o;
   try {
     o = parse_cli(argc, argv);

@@ -1,0 +1,70 @@
+// A `linsd run` (or any tool) as a child process for the daemon-integrity tests: spawned with
+// its stdout/stderr to a log file or to a given descriptor, signalled, waited for with a bound.
+// Loopback only; the configuration helper picks free UDP ports on 127.0.0.1.
+#pragma once
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace lins::reliability {
+
+struct ChildExit {
+  bool exited = false;  ///< false: still running after the wait, or killed by a signal
+  int code = -1;        ///< exit status when `exited`
+  int signal = 0;       ///< the signal that killed it, 0 if none
+};
+
+class ChildProcess {
+ public:
+  /// `stdout_fd` < 0: stdout and stderr to `log`; otherwise stdout to `stdout_fd`, stderr to
+  /// `log`. `extra_env` entries ("NAME=value") are added to the environment.
+  ChildProcess(const std::vector<std::string>& args, const std::filesystem::path& log,
+               const std::vector<std::string>& extra_env = {}, int stdout_fd = -1);
+  ~ChildProcess();
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+
+  [[nodiscard]] bool started() const noexcept { return pid_ > 0; }
+  void signal(int sig) const;
+  /// Waits up to `timeout` for the child to end.
+  ChildExit wait(std::chrono::milliseconds timeout);
+  [[nodiscard]] bool running();
+
+ private:
+  pid_t pid_ = -1;
+  bool ended_ = false;
+  ChildExit exit_;
+};
+
+/// A UDP socket bound to 127.0.0.1 on a free port, collecting what the daemon sends there.
+class LoopbackUdpSocket {
+ public:
+  LoopbackUdpSocket();
+  ~LoopbackUdpSocket();
+  LoopbackUdpSocket(const LoopbackUdpSocket&) = delete;
+  LoopbackUdpSocket& operator=(const LoopbackUdpSocket&) = delete;
+  [[nodiscard]] std::uint16_t port() const { return port_; }
+  /// Every datagram that arrives within `d`.
+  std::vector<std::vector<std::uint8_t>> collect(std::chrono::milliseconds d);
+
+ private:
+  int fd_ = -1;
+  std::uint16_t port_ = 0;
+};
+
+/// A free UDP port on 127.0.0.1 (bound, then released).
+std::uint16_t free_loopback_port();
+
+/// A `linsd run` configuration on loopback: lidar ports free, the IMU on `imu_device` (need
+/// not exist), poses to 127.0.0.1:`pose_port`, format `format`, written to `dir`/run.yaml.
+std::filesystem::path write_loopback_run_config(const std::filesystem::path& dir,
+                                                const std::string& imu_device,
+                                                std::uint16_t pose_port,
+                                                const std::string& format = "linsd");
+
+}  // namespace lins::reliability
