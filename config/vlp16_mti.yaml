@@ -131,3 +131,6 @@ realtime:                       # each setting degrades to a logged warning when
   output:                       # IMU-rate pose output (latency-critical)
     cpu: -1
     priority: 0
+
+daemon:
+  memory_budget_mb: 1024        # MiB; what the configuration allocates at start-up (scan pool, estimator and mapping buffers) must fit

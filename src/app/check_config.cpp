@@ -3,6 +3,7 @@
 #include <ostream>
 
 #include "lins/core/config_loader.hpp"
+#include "memory_budget.hpp"
 #include "lins/pipeline/pose_publisher.hpp"
 #include "lins/pipeline/udp_endpoint.hpp"
 
@@ -19,6 +20,7 @@ Config load_checked_config(const std::filesystem::path& file,
   } catch (const std::exception& e) {
     throw ConfigError(file.string(), "output", 0, 0, e.what());
   }
+  check_memory_budget(c, file.string());
   return c;
 }
 

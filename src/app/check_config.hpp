@@ -1,5 +1,6 @@
 // linsd --check-config: loads FILE with the overrides, checks what the daemon derives from it
-// (output format and destination), prints the effective configuration as YAML.
+// (output format and destination, the start-up allocations against daemon.memory_budget_mb),
+// prints the effective configuration as YAML.
 #pragma once
 
 #include <filesystem>

@@ -145,6 +145,8 @@ std::vector<ConfigKey> build_keys() {
     make_key("realtime.mapping.priority", [](C& c) { return &c.realtime.mapping.priority; }, range(0, 99), "SCHED_FIFO priority of the mapping thread (needs CAP_SYS_NICE); 0 = normal scheduling"),
     make_key("realtime.output.cpu", [](C& c) { return &c.realtime.output.cpu; }, range(-1, 1023), "CPU the pose output thread is pinned to; -1 = not pinned"),
     make_key("realtime.output.priority", [](C& c) { return &c.realtime.output.priority; }, range(0, 99), "SCHED_FIFO priority of the pose output thread (needs CAP_SYS_NICE); 0 = normal scheduling"),
+    // daemon.*
+    make_key("daemon.memory_budget_mb", [](C& c) { return &c.daemon.memory_budget_mb; }, range(16, 1048576), "MiB, start-up allocations (scan pool, estimator and mapping buffers) must fit (docs/daemon.md)"),
   };
 }
 

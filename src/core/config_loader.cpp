@@ -8,12 +8,13 @@
 #include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 
 #include "lins/core/config_schema.hpp"
 
 namespace lins {
 namespace {
+
+constexpr std::size_t kMaxConfigBytes = std::size_t{1} << 20;
 
 using config::ConfigKey;
 
@@ -28,7 +29,7 @@ std::string format_error(const std::string& source, const std::string& key, int 
   }
   s += ": ";
   if (!key.empty()) {
-    s += "key '" + key + "': ";
+    s += "key " + config::quoted_excerpt(key) + ": ";
   }
   return s + reason;
 }
@@ -152,7 +153,7 @@ void apply_document(std::string_view text, const std::string& source, LoadState&
 }
 
 void apply_override(const std::string& text, LoadState& st) {
-  const std::string source = "--set '" + text + "'";
+  const std::string source = "--set " + config::quoted_excerpt(text);
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0) {
     fail(Origin{source}, "", "expected key=value");
@@ -211,15 +212,39 @@ ConfigError::ConfigError(std::string source, std::string key, int line, int colu
       line_(line),
       column_(column) {}
 
+namespace {
+
+/// Only a regular file of at most kMaxConfigBytes is read: a directory, a device (/dev/zero)
+/// or a FIFO is an error naming the path, never a hang or an unbounded read.
+std::string read_config_file(const std::filesystem::path& path) {
+  const auto fail_file = [&path](const std::string& why) {
+    throw ConfigError(path.string(), "", 0, 0, why);
+  };
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(st)) fail_file("cannot open the configuration file");
+  if (std::filesystem::is_directory(st)) fail_file("is a directory, not a configuration file");
+  if (!std::filesystem::is_regular_file(st)) {
+    fail_file("is not a regular file (a device, FIFO or socket); give a YAML file");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail_file("cannot open the configuration file");
+  std::string text(kMaxConfigBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad()) fail_file("read error");
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxConfigBytes) {
+    fail_file("larger than " + std::to_string(kMaxConfigBytes) +
+              " bytes (1 MiB): not a configuration file");
+  }
+  return text;
+}
+
+}  // namespace
+
 Config load_config(const std::filesystem::path& path,
                    const std::vector<std::string>& set_overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw ConfigError(path.string(), "", 0, 0, "cannot open the configuration file");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return load_config_from_string(text.str(), path.string(), set_overrides);
+  return load_config_from_string(read_config_file(path), path.string(), set_overrides);
 }
 
 Config load_config_from_string(std::string_view text, std::string_view source_name,

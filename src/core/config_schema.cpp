@@ -20,7 +20,7 @@ std::string describe(const YAML::Node& node) {
   if (node.IsMap()) {
     return "a mapping";
   }
-  return "'" + node.Scalar() + "'";
+  return quoted_excerpt(node.Scalar());
 }
 
 std::string expected(const ConfigKey& key, const YAML::Node& node) {
@@ -83,6 +83,11 @@ std::string format_number(double v) {
   return std::string(buf, res.ptr);
 }
 
+/// A number as the file spelled it (parsed, so plain digits), bounded like any quoted value.
+std::string number_text(const std::string& s) {
+  return s.size() <= kQuotedValueBytes ? s : quoted_excerpt(s);
+}
+
 std::string range_text(const Limits& l) {
   std::string lo = std::isinf(l.min) ? "-inf" : format_number(l.min);
   std::string hi = std::isinf(l.max) ? "inf" : format_number(l.max);
@@ -110,13 +115,25 @@ std::string parse_double(const ConfigKey& key, const YAML::Node& node, double& o
     return "expected a finite number, got " + describe(node);
   }
   if (!in_range(key.limits, v)) {
-    return "value " + s + " out of range " + range_text(key.limits);
+    return "value " + number_text(s) + " out of range " + range_text(key.limits);
   }
   out = v;
   return {};
 }
 
 }  // namespace
+
+std::string quoted_excerpt(std::string_view text) {
+  if (text.size() <= kQuotedValueBytes) {
+    return "'" + std::string(text) + "'";
+  }
+  std::size_t cut = kQuotedValueBytes;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) {
+    --cut;  // never split a UTF-8 sequence
+  }
+  return "'" + std::string(text.substr(0, cut)) + "\u2026' (" + std::to_string(text.size()) +
+         " bytes)";
+}
 
 std::string decode_value(const ConfigKey& /*key*/, const YAML::Node& node, bool& out) {
   if (is_plain_scalar(node)) {
@@ -189,7 +206,7 @@ std::string decode_integer(const ConfigKey& key, const YAML::Node& node, std::in
            std::to_string(hi) + "]), got " + describe(node);
   }
   if (!in_range(key.limits, static_cast<double>(v))) {
-    return "value " + s + " out of range " + range_text(key.limits);
+    return "value " + number_text(s) + " out of range " + range_text(key.limits);
   }
   out = v;
   return {};
@@ -265,7 +282,7 @@ void emit_choice(const ConfigKey& key, int v, YAML::Emitter& out) {
 std::string check_host_port(std::string& value) {
   const auto colon = value.rfind(':');
   if (colon == std::string::npos || colon == 0) {
-    return "expected host:port, got '" + value + "'";
+    return "expected host:port, got " + quoted_excerpt(value);
   }
   std::string host = value.substr(0, colon);
   if (host.front() == '[' && host.back() == ']' && host.size() > 2) {
@@ -275,7 +292,7 @@ std::string check_host_port(std::string& value) {
       const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
                       c == '.' || c == '-' || c == '_';
       if (!ok) {
-        return "invalid host '" + host + "' in '" + value + "'";
+        return "invalid host " + quoted_excerpt(host) + " in " + quoted_excerpt(value);
       }
     }
   }
@@ -284,7 +301,8 @@ std::string check_host_port(std::string& value) {
   const auto res = std::from_chars(port.data(), port.data() + port.size(), p);
   if (port.empty() || res.ec != std::errc() || res.ptr != port.data() + port.size() || p == 0 ||
       p > 65535) {
-    return "invalid port '" + port + "' in '" + value + "' (expected 1..65535)";
+    return "invalid port " + quoted_excerpt(port) + " in " + quoted_excerpt(value) +
+           " (expected 1..65535)";
   }
   return {};
 }
@@ -299,18 +317,18 @@ std::string check_ipv4_or_empty(std::string& value) {
     unsigned octet = 0;
     const auto res = std::from_chars(p, end, octet);
     if (res.ec != std::errc() || res.ptr == p || octet > 255 || res.ptr - p > 3) {
-      return "expected an IPv4 address (a.b.c.d) or \"\", got '" + value + "'";
+      return "expected an IPv4 address (a.b.c.d) or \"\", got " + quoted_excerpt(value);
     }
     p = res.ptr;
     if (i < 3) {
       if (p == end || *p != '.') {
-        return "expected an IPv4 address (a.b.c.d) or \"\", got '" + value + "'";
+        return "expected an IPv4 address (a.b.c.d) or \"\", got " + quoted_excerpt(value);
       }
       ++p;
     }
   }
   if (p != end) {
-    return "expected an IPv4 address (a.b.c.d) or \"\", got '" + value + "'";
+    return "expected an IPv4 address (a.b.c.d) or \"\", got " + quoted_excerpt(value);
   }
   return {};
 }

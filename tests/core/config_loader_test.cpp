@@ -215,3 +215,34 @@ TEST(core_config_error, FileErrorsNameTheRealPath) {
 
 }  // namespace
 }  // namespace lins
+
+namespace lins {
+namespace {
+
+// Issue 17: an error quotes at most kQuotedValueBytes of a value (never a huge message), cut on a
+// UTF-8 boundary, with the value's size.
+TEST(core_config, LongValuesAreQuotedBounded) {
+  const std::string value = std::string(79, 'a') + "\xC3\xA9" + std::string(5000, 'b');
+  const ConfigError e = load_error("output:\n  destination: \"" + value + "\"\n");
+  const std::string what = e.what();
+  EXPECT_LT(what.size(), 400U) << what;
+  EXPECT_NE(what.find("'" + std::string(79, 'a') + "\xE2\x80\xA6' (5081 bytes)"), std::string::npos)
+      << what;
+  EXPECT_EQ(config::quoted_excerpt("short"), "'short'");
+}
+
+// Only regular files are read: a directory or a device is an error naming the path.
+TEST(core_config, OnlyRegularFilesAreRead) {
+  for (const char* path : {"/", "/dev/zero", "/dev/null"}) {
+    try {
+      (void)load_config(path);
+      ADD_FAILURE() << path << " accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.source(), path);
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace lins

@@ -86,6 +86,14 @@ struct MappingConfig {
   bool operator==(const MappingConfig&) const = default;
 };
 
+struct DaemonConfig {
+  /// daemon.memory_budget_mb, MiB: what the configuration allocates at start-up (scan pool,
+  /// estimator and mapping-job buffers) must fit; checked by --check-config, run and replay.
+  std::uint32_t memory_budget_mb = 1024;
+
+  bool operator==(const DaemonConfig&) const = default;
+};
+
 struct Config {
   LidarConfig lidar;
   ImuConfig imu;
@@ -94,6 +102,7 @@ struct Config {
   MappingConfig mapping;
   EstimatorConfig estimator;  ///< estimator.* (lins/estimator/estimator_config.hpp)
   RealtimeConfig realtime;    ///< realtime.* (include/lins/common/realtime_settings.hpp)
+  DaemonConfig daemon;        ///< daemon.*
 
   bool operator==(const Config&) const = default;
 };

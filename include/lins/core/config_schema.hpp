@@ -78,6 +78,12 @@ std::string decode_integer(const ConfigKey& key, const YAML::Node& node, std::in
 std::string decode_doubles(const ConfigKey& key, const YAML::Node& node, std::span<double> out);
 std::string decode_choice(const ConfigKey& key, const YAML::Node& node, int& out);
 
+/// Bytes of a value an error message quotes; longer values are cut (kept whole UTF-8).
+inline constexpr std::size_t kQuotedValueBytes = 80;
+/// `text` in single quotes, or its first kQuotedValueBytes bytes + "…' (N bytes)" when longer:
+/// a huge value never makes a huge message.
+[[nodiscard]] std::string quoted_excerpt(std::string_view text);
+
 void emit_value(const ConfigKey& key, bool v, YAML::Emitter& out);
 void emit_value(const ConfigKey& key, double v, YAML::Emitter& out);
 void emit_value(const ConfigKey& key, const std::string& v, YAML::Emitter& out);
