@@ -1,19 +1,18 @@
 #include "processing_chain.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
 namespace lins::app {
 
-TumWriter::TumWriter(const std::string& path) : out_(path) {
-  if (!out_) throw std::runtime_error("cannot write " + path);
-}
+TumWriter::TumWriter(const std::string& path) : out_(path) {}
 
 void TumWriter::write(TimeNs t, const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
   char line[256];
-  std::snprintf(line, sizeof line, "%.9f %.6f %.6f %.6f %.9f %.9f %.9f %.9f\n", to_seconds(t),
-                p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w());
-  out_ << line;
+  const int n = std::snprintf(line, sizeof line, "%.9f %.6f %.6f %.6f %.9f %.9f %.9f %.9f\n",
+                              to_seconds(t), p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w());
+  out_.write(line, static_cast<std::size_t>(std::clamp(n, 0, static_cast<int>(sizeof line) - 1)));
   ++lines_;
 }
 

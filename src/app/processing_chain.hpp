@@ -26,6 +26,7 @@
 #include "lins/mapping/map_refiner.hpp"
 #include "lins/pipeline/pose_publisher.hpp"
 #include "lins/pipeline/pose_sample.hpp"
+#include "atomic_file.hpp"
 
 namespace lins::app {
 
@@ -98,6 +99,8 @@ struct ScanRecord {
 };
 
 /// Writes "time x y z qx qy qz qw" lines (TUM; time in seconds).
+/// A TUM trajectory written to PATH.tmp (AtomicFile): commit() checks every write, fsyncs and
+/// renames it to PATH; without commit() the temporary file is removed and PATH is untouched.
 class TumWriter {
  public:
   explicit TumWriter(const std::string& path);  ///< throws std::runtime_error naming the file
@@ -105,11 +108,14 @@ class TumWriter {
   void write(TimeNs t, const Eigen::Isometry3d& pose) {
     write(t, pose.translation(), Eigen::Quaterniond(pose.linear()));
   }
-  void flush() { out_.flush(); }
+  /// Flush + fsync; throws std::runtime_error "writing PATH: REASON" (e.g. a full disk).
+  void finish() { out_.finish(); }
+  /// finish(), then the rename over PATH.
+  void commit() { out_.commit(); }
   [[nodiscard]] std::uint64_t lines() const noexcept { return lines_; }
 
  private:
-  std::ofstream out_;
+  AtomicFile out_;
   std::uint64_t lines_ = 0;
 };
 

@@ -27,9 +27,10 @@ std::int64_t steady_ns() {
 /// The deterministic replay: one thread, lidar datagrams and IMU samples merged by time.
 class DeterministicReplay {
  public:
-  DeterministicReplay(const CliOptions& o, const Config& c, ReplayOutputs& out)
-      : lidar_(open_lidar_capture(o.lidar, c.lidar)),
-        imu_(io::open_serial_log(o.imu)),
+  DeterministicReplay(const CliOptions& o, const Config& c, HeldSource& lidar, HeldSource& imu,
+                      ReplayOutputs& out)
+      : lidar_(lidar),
+        imu_(imu),
         lidar_fe_(c),
         imu_fe_(c),
         chain_(c, lidar_fe_.geometry()),
@@ -113,11 +114,13 @@ class DeterministicReplay {
     add_output_counters(s, output_);
     s.set_counter("pcap.filtered", lidar_.source().stats().filtered);
     s.set_counter("pcap.truncated", lidar_.source().stats().truncated);
-    chain_.mapper().save_map(out_.dir / "map.pcd");
+    add_source_counters(s, "source.lidar", lidar_.stats());
+    add_source_counters(s, "source.imu", imu_.stats());
+    chain_.mapper().save_map(out_.map_staging());
   }
 
-  HeldSource lidar_;
-  HeldSource imu_;
+  HeldSource& lidar_;
+  HeldSource& imu_;
   LidarFrontEnd lidar_fe_;
   ImuFrontEnd imu_fe_;
   EstimationChain chain_;
@@ -129,39 +132,47 @@ class DeterministicReplay {
   TimeNs last_imu_time_ = 0;
 };
 
+/// Why a finished replay is not a result (empty = it is).
+std::string replay_failure(const CliOptions& o, const HeldSource& lidar, const HeldSource& imu,
+                           const RunStats& stats) {
+  if (lidar.failed()) return o.lidar.string() + ": the capture has a corrupt record (above)";
+  if (imu.failed()) return o.imu.string() + ": the IMU log has a corrupt record (above)";
+  if (stats.counter("imu.samples") == 0) {
+    return o.imu.string() + ": no IMU sample decoded (no MTData2 message with inertial data)";
+  }
+  if (stats.scans() == 0) return o.lidar.string() + ": no scan assembled";
+  return {};
+}
+
 }  // namespace
 
 int run_replay(const CliOptions& o, const Config& c) {
-  // Open both inputs once before anything is written, so that a missing or malformed file
-  // fails with its own error and leaves no output behind.
-  (void)open_lidar_capture(o.lidar, c.lidar);
-  (void)io::open_serial_log(o.imu);
+  // Each input is opened once (FIFOs and pipes work), before anything is written, so that a
+  // missing or malformed file fails with its own error.
+  HeldSource lidar(open_lidar_capture(o.lidar, c.lidar));
+  HeldSource imu(io::open_serial_log(o.imu));
   std::filesystem::create_directories(o.out_dir);
   ReplayOutputs out(o.out_dir, c, o.publish.has_value());
   const auto wall0 = std::chrono::steady_clock::now();
   if (o.deterministic) {
-    DeterministicReplay(o, c, out).run();
+    DeterministicReplay(o, c, lidar, imu, out).run();
   } else {
-    run_threaded_replay(o, c, out);
+    run_threaded_replay(o, c, lidar, imu, out);
   }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   out.stats.set_value("wall_time_s", wall_s);
-  out.finish();
   spdlog::info("replay done in {:.2f} s: {}", wall_s, out.stats.summary());
+  if (const std::string why = replay_failure(o, lidar, imu, out.stats); !why.empty()) {
+    // Nothing is renamed into place: an earlier run's outputs in --out stay as they were.
+    spdlog::error("{}; no output written to {}", why, o.out_dir.string());
+    return 1;
+  }
+  out.finish();  // throws naming the file on a write error (main: exit 1)
   spdlog::info(
       "wrote {}/odometry.tum ({} poses), mapped.tum, poses.tum ({} poses), map.pcd, stats.json",
       o.out_dir.string(), out.odometry->lines(), out.poses->lines());
-  if (out.stats.counter("imu.samples") == 0) {
-    spdlog::error("{}: no IMU sample decoded (no MTData2 message with inertial data); "
-                  "outputs removed", o.imu.string());
-    for (const char* f : {"odometry.tum", "mapped.tum", "poses.tum", "map.pcd", "stats.json"}) {
-      std::error_code ec;
-      std::filesystem::remove(o.out_dir / f, ec);
-    }
-    return 1;
-  }
-  return out.stats.scans() > 0 ? 0 : 1;
+  return 0;
 }
 
 }  // namespace lins::app

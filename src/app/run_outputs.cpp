@@ -1,7 +1,9 @@
 #include "run_outputs.hpp"
 
-#include <fstream>
+#include <spdlog/spdlog.h>
+
 #include <stdexcept>
+#include <string>
 
 namespace lins::app {
 
@@ -17,22 +19,67 @@ ReplayOutputs::ReplayOutputs(const std::filesystem::path& d, const Config& confi
       odometry(std::make_unique<TumWriter>((d / "odometry.tum").string())),
       mapped(std::make_unique<TumWriter>((d / "mapped.tum").string())),
       poses(std::make_unique<TumWriter>((d / "poses.tum").string())) {
+  std::error_code ec;
+  std::filesystem::remove(map_staging(), ec);  // a crashed run's leftover is not this run's map
   if (publish)
     publisher = std::make_unique<pipeline::PosePublisher>(publisher_config(config.output));
 }
 
+ReplayOutputs::~ReplayOutputs() {
+  std::error_code ec;
+  std::filesystem::remove(map_staging(), ec);  // the TUM writers remove their own
+}
+
+std::filesystem::path ReplayOutputs::map_staging() const {
+  return staging_path(dir / "map.pcd");
+}
+
 void ReplayOutputs::finish() {
-  odometry->flush();
-  mapped->flush();
-  poses->flush();
   if (publisher) {
     stats.set_counter("publisher.sent", publisher->stats().sent);
     stats.set_counter("publisher.send_errors", publisher->stats().send_errors);
     stats.set_counter("publisher.would_block", publisher->stats().would_block);
+    stats.set_counter("publisher.status_sent", publisher->stats().status_sent);
   }
-  std::ofstream js(dir / "stats.json");
-  if (!js) throw std::runtime_error("cannot write " + (dir / "stats.json").string());
-  js << stats.to_json();
+  AtomicFile js(dir / "stats.json");
+  const std::string json = stats.to_json();
+  js.write(json.data(), json.size());
+  for (TumWriter* t : {odometry.get(), mapped.get(), poses.get()}) t->finish();
+  js.finish();
+  // Everything is on disk: only now is an earlier run's output replaced.
+  for (TumWriter* t : {odometry.get(), mapped.get(), poses.get()}) t->commit();
+  if (std::filesystem::exists(map_staging())) commit_staged(map_staging(), dir / "map.pcd");
+  js.commit();
+}
+
+void add_source_counters(RunStats& s, const std::string& prefix, const io::SourceStats& st) {
+  s.set_counter(prefix + ".records", st.records);
+  s.set_counter(prefix + ".filtered", st.filtered);
+  s.set_counter(prefix + ".oversize", st.oversize);
+  s.set_counter(prefix + ".truncated", st.truncated);
+  s.set_counter(prefix + ".fragments", st.fragments);
+  s.set_counter(prefix + ".malformed", st.malformed);
+  s.set_counter(prefix + ".errors", st.errors);
+  s.set_counter(prefix + ".disconnects", st.disconnects);
+  s.set_counter(prefix + ".reconnects", st.reconnects);
+}
+
+void SourceCounterLog::maybe_log(const io::SourceStats& st,
+                                 std::chrono::steady_clock::time_point now) {
+  if (now < next_) return;
+  const bool changed = st.filtered != last_.filtered || st.oversize != last_.oversize ||
+                       st.truncated != last_.truncated || st.fragments != last_.fragments ||
+                       st.malformed != last_.malformed || st.errors != last_.errors ||
+                       st.disconnects != last_.disconnects || st.reconnects != last_.reconnects;
+  if (!changed) return;
+  next_ = now + period_;
+  spdlog::warn(
+      "source {}: filtered {} (+{}), oversize {} (+{}), truncated {}, fragments {}, malformed {}, "
+      "errors {} (+{}), disconnects {}, reconnects {} (+{})",
+      what_, st.filtered, st.filtered - last_.filtered, st.oversize, st.oversize - last_.oversize,
+      st.truncated, st.fragments, st.malformed, st.errors, st.errors - last_.errors, st.disconnects,
+      st.reconnects, st.reconnects - last_.reconnects);
+  last_ = st;
 }
 
 void add_output_counters(RunStats& s, const OutputStage& output) {

@@ -2,10 +2,13 @@
 // run reports.
 #pragma once
 
+#include <chrono>
 #include <filesystem>
 #include <memory>
+#include <string>
 
 #include "lins/core/config.hpp"
+#include "lins/io/source.hpp"
 #include "lins/pipeline/pose_publisher.hpp"
 #include "processing_chain.hpp"
 #include "run_stats.hpp"
@@ -13,10 +16,20 @@
 
 namespace lins::app {
 
+/// Every output is written under a temporary name (NAME.tmp, atomic_file.hpp) and only
+/// finish() puts them in place: a failed run leaves an earlier run's files in DIR untouched.
 struct ReplayOutputs {
-  /// Opens DIR/odometry.tum, mapped.tum, poses.tum; a publisher to output.* when `publish`.
+  /// Opens DIR/odometry.tum.tmp, mapped.tum.tmp, poses.tum.tmp; a publisher to output.* when
+  /// `publish`.
   ReplayOutputs(const std::filesystem::path& dir, const Config& config, bool publish);
-  /// Writes DIR/stats.json and flushes the trajectories.
+  /// Not finished: every temporary file is removed.
+  ~ReplayOutputs();
+  ReplayOutputs(const ReplayOutputs&) = delete;
+  ReplayOutputs& operator=(const ReplayOutputs&) = delete;
+  /// Where the map is saved before finish() renames it to DIR/map.pcd.
+  [[nodiscard]] std::filesystem::path map_staging() const;
+  /// Writes stats.json, checks, fsyncs and renames every output (the map when it was saved);
+  /// throws std::runtime_error naming the file on a write error (then nothing is renamed).
   void finish();
 
   std::filesystem::path dir;
@@ -30,6 +43,26 @@ struct ReplayOutputs {
 [[nodiscard]] pipeline::PublisherConfig publisher_config(const OutputConfig& output);
 
 void add_frontend_counters(RunStats& s, const LidarFrontEnd& lidar, const ImuFrontEnd& imu);
+/// PREFIX.records, .filtered (wrong sender / port), .oversize, .truncated, .fragments,
+/// .malformed, .errors, .disconnects, .reconnects of one input (io::SourceStats).
+void add_source_counters(RunStats& s, const std::string& prefix, const io::SourceStats& stats);
+
+/// Logs an input's drop and reconnect counters at most once per `period` and only when one
+/// changed since the last line ("source lidar udp:...: filtered 12 (+12), oversize 0, ...").
+/// Called by the thread that reads the source, so it reads the counters without a race.
+class SourceCounterLog {
+ public:
+  explicit SourceCounterLog(std::string what,
+                            std::chrono::seconds period = std::chrono::seconds(60))
+      : what_(std::move(what)), period_(period) {}
+  void maybe_log(const io::SourceStats& stats, std::chrono::steady_clock::time_point now);
+
+ private:
+  std::string what_;
+  std::chrono::seconds period_;
+  std::chrono::steady_clock::time_point next_{};
+  io::SourceStats last_;
+};
 void add_chain_counters(RunStats& s, const EstimationChain& chain);
 /// output.published, output.estimates_too_old and the published poses per status
 /// (poses.tracking, poses.degraded, poses.imu_only, poses.initializing, poses.reset,

@@ -1,6 +1,10 @@
 #include "lins/mapping/pcd_writer.hpp"
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -8,7 +12,9 @@ namespace lins::mapping {
 
 std::uint64_t write_pcd(const std::filesystem::path& path, const VoxelMap& map) {
   std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (f == nullptr) throw std::runtime_error("cannot write map " + path.string());
+  if (f == nullptr) {
+    throw std::runtime_error("cannot write map " + path.string() + ": " + std::strerror(errno));
+  }
   const std::uint64_t n = map.point_count();
   const std::string header =
       "# .PCD v0.7 - Point Cloud Data file format (linsd map)\n"
@@ -25,8 +31,15 @@ std::uint64_t write_pcd(const std::filesystem::path& path, const VoxelMap& map) 
     ok = ok && std::fwrite(xyz, sizeof(float), 3, f) == 3;
     ++written;
   });
-  ok = (std::fclose(f) == 0) && ok;
-  if (!ok || written != n) throw std::runtime_error("failed writing map " + path.string());
+  // Every byte on disk before success is reported (a full disk shows at fflush / fsync).
+  int err = ok ? 0 : (errno != 0 ? errno : EIO);
+  if (err == 0 && std::fflush(f) != 0) err = errno;
+  if (err == 0 && ::fsync(::fileno(f)) != 0) err = errno;
+  if (std::fclose(f) != 0 && err == 0) err = errno;
+  if (err != 0 || written != n) {
+    throw std::runtime_error("failed writing map " + path.string() + ": " +
+                             (err != 0 ? std::strerror(err) : "point count changed"));
+  }
   return written;
 }
 

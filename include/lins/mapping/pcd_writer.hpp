@@ -8,7 +8,8 @@
 
 namespace lins::mapping {
 
-/// Writes every point of `map`; throws std::runtime_error naming the file on failure.
+/// Writes every point of `map` (flushed and fsynced); throws std::runtime_error naming the file
+/// and the reason (e.g. "No space left on device") on any write error.
 /// Returns the number of points written.
 std::uint64_t write_pcd(const std::filesystem::path& path, const VoxelMap& map);
 
