@@ -24,8 +24,22 @@ bool HeldSource::peek() {
     }
     if (st == io::ReadStatus::kTimeout) continue;
     ended_ = true;
+    failed_ = st == io::ReadStatus::kError;
     return false;
   }
+}
+
+io::ReadStatus HeldSource::read(io::SourceRecord& out, std::chrono::milliseconds /*timeout*/) {
+  if (!peek()) {
+    if (failed_ && !error_reported_) {
+      error_reported_ = true;
+      return io::ReadStatus::kError;
+    }
+    return io::ReadStatus::kEndOfStream;
+  }
+  out = rec_;  // rec_.data points into data_: valid until the next read, as Source promises
+  consume();
+  return io::ReadStatus::kOk;
 }
 
 std::unique_ptr<io::Source> open_lidar_capture(const std::filesystem::path& path,

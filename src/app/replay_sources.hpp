@@ -14,14 +14,24 @@
 namespace lins::app {
 
 /// A source plus a copy of its next record (so it can be compared before it is consumed).
-class HeldSource {
+/// It is a Source itself (the held record first), so an input opened once can be peeked at
+/// (the first lidar time anchors a raw .mtb log) and then handed on: FIFOs and pipes work.
+class HeldSource final : public io::Source {
  public:
   explicit HeldSource(std::unique_ptr<io::Source> src) : src_(std::move(src)) {}
-  /// Loads the next record if none is held; false at the end of the stream.
+  /// Loads the next record if none is held; false at the end of the stream or after an error.
   bool peek();
   [[nodiscard]] const io::SourceRecord& record() const noexcept { return rec_; }
   void consume() noexcept { held_ = false; }
   [[nodiscard]] io::Source& source() noexcept { return *src_; }
+  /// True once the source reported a read error (a corrupt record): the input did not end
+  /// cleanly, so the replay must fail instead of using half of it.
+  [[nodiscard]] bool failed() const noexcept { return failed_; }
+
+  /// The held record (if any), then the source's; kError once after a read error.
+  io::ReadStatus read(io::SourceRecord& out, std::chrono::milliseconds timeout) override;
+  [[nodiscard]] std::string_view name() const override { return src_->name(); }
+  [[nodiscard]] const io::SourceStats& stats() const override { return src_->stats(); }
 
  private:
   std::unique_ptr<io::Source> src_;
@@ -29,6 +39,8 @@ class HeldSource {
   std::vector<std::uint8_t> data_;
   bool held_ = false;
   bool ended_ = false;
+  bool failed_ = false;
+  bool error_reported_ = false;
 };
 
 [[nodiscard]] std::unique_ptr<io::Source> open_lidar_capture(const std::filesystem::path& path,

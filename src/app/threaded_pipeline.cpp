@@ -10,6 +10,7 @@
 #include "lins/io/mtb_source.hpp"
 #include "replay_sources.hpp"
 #include "sensor_frontends.hpp"
+#include "sensor_watch.hpp"
 
 namespace lins::app {
 namespace {
@@ -117,6 +118,8 @@ class Pipeline {
 
   void lidar_rx() {
     apply_rt("lins-lidar-rx", opt_.realtime.lidar_rx);
+    SourceCounterLog lidar_log(std::string(lidar_src_.name()));
+    SourceCounterLog aux_log(opt_.lidar_aux != nullptr ? std::string(opt_.lidar_aux->name()) : "");
     io::SourceRecord r;
     while (!stopping()) {
       std::uint16_t idx = 0;
@@ -125,6 +128,10 @@ class Pipeline {
         (void)lidar_fe_.process(r);
       }
       const io::ReadStatus st = lidar_src_.read(r, 100ms);
+      if (st == io::ReadStatus::kOk) last_lidar_ns_.store(steady_ns(), std::memory_order_relaxed);
+      lidar_log.maybe_log(lidar_src_.stats(), std::chrono::steady_clock::now());
+      if (opt_.lidar_aux != nullptr)
+        aux_log.maybe_log(opt_.lidar_aux->stats(), std::chrono::steady_clock::now());
       if (st == io::ReadStatus::kEndOfStream) break;
       if (st != io::ReadStatus::kOk) continue;
       pacer_.wait_until_due(r.receive_time);
@@ -141,9 +148,11 @@ class Pipeline {
 
   void imu_rx() {
     apply_rt("lins-imu-rx", opt_.realtime.imu_rx);
+    SourceCounterLog imu_log(std::string(imu_src_.name()));
     io::SourceRecord r;
     while (!stopping()) {
       const io::ReadStatus st = imu_src_.read(r, 100ms);
+      imu_log.maybe_log(imu_src_.stats(), std::chrono::steady_clock::now());
       if (st == io::ReadStatus::kEndOfStream) break;
       if (st != io::ReadStatus::kOk) continue;
       if (opt_.on_imu_record) opt_.on_imu_record(r, imu_fe_);
@@ -281,6 +290,7 @@ class Pipeline {
     auto next_ping = std::chrono::steady_clock::now();
     TimedImu t;
     bool have_sample = false;
+    SensorWatch watch(start_ns_);
     for (;;) {
       OdometryUpdate o;
       while (odometry_.try_pop(o)) output_.process_estimate(fuser_.on_odometry(o));
@@ -296,6 +306,7 @@ class Pipeline {
         const std::int64_t t0 = steady_ns();
         (void)output_.process_imu(t.sample, t0);
         const std::int64_t t1 = steady_ns();
+        watch.on_pose(t1);
         out_stats_.add_output_ns(t1 - t0);
         out_stats_.add_imu_to_datagram_ns(t1 - t.ready_ns);
       } else if (map_done_.load(std::memory_order_acquire) && out_imu_.size_approx() == 0 &&
@@ -303,11 +314,19 @@ class Pipeline {
         break;
       }
       if (sinks_.publisher != nullptr) sinks_.publisher->tick(steady_ns());
+      if (opt_.live) publish_status(watch);
       if (period && std::chrono::steady_clock::now() >= next_ping) {
         sinks_.notifier->watchdog();  // the output thread's heartbeat
         next_ping = std::chrono::steady_clock::now() + *period / 2;
       }
     }
+  }
+
+  /// Live: no pose for a status period -> a status datagram (and sensor losses logged).
+  void publish_status(SensorWatch& watch) {
+    const TimeNs now = steady_ns();
+    const auto status = watch.poll(now, last_lidar_ns_.load(std::memory_order_relaxed));
+    if (status && sinks_.publisher != nullptr) (void)sinks_.publisher->publish_status(*status, now);
   }
 
   void collect(RunStats& s) {
@@ -329,6 +348,10 @@ class Pipeline {
     ring("mapping_jobs", to_mapping_.stats());
     s.set_counter("mapping.skipped_busy", mapping_skipped_);
     add_output_counters(s, output_);
+    add_source_counters(s, "source.lidar", lidar_src_.stats());  // the rx threads have ended
+    if (opt_.lidar_aux != nullptr)
+      add_source_counters(s, "source.lidar_aux", opt_.lidar_aux->stats());
+    add_source_counters(s, "source.imu", imu_src_.stats());
   }
 
   static constexpr std::uint64_t kDepthReportScans = 3000;  // 5 min of a 10 Hz lidar
@@ -344,26 +367,28 @@ class Pipeline {
   OutputStage output_;
   EstimateFuser fuser_;  // output thread only
   Pacer pacer_;
-  SpscRing<Scan> scans_;                               // lidar_rx -> estimator
-  SpscRing<std::uint16_t> released_;                   // estimator -> lidar_rx (scan buffers)
-  SpscRing<ImuSample> est_imu_;                        // imu_rx -> estimator
-  SpscRing<TimedImu> out_imu_;                         // imu_rx -> output
-  SpscRing<OdometryUpdate> odometry_;                  // estimator -> output
-  SpscRing<mapping::MappingOutput> corrections_;       // mapping -> output
-  SpscRing<std::uint16_t> to_mapping_;                 // estimator -> mapping (job index)
-  SpscRing<std::uint16_t> free_jobs_;                  // mapping -> estimator (job index)
-  std::vector<MappingJob> jobs_;                       // allocated at start-up
-  MappingJob spare_job_{chain_.job_capacity()};        // a scan that is not mapped (live, busy)
+  SpscRing<Scan> scans_;                          // lidar_rx -> estimator
+  SpscRing<std::uint16_t> released_;              // estimator -> lidar_rx (scan buffers)
+  SpscRing<ImuSample> est_imu_;                   // imu_rx -> estimator
+  SpscRing<TimedImu> out_imu_;                    // imu_rx -> output
+  SpscRing<OdometryUpdate> odometry_;             // estimator -> output
+  SpscRing<mapping::MappingOutput> corrections_;  // mapping -> output
+  SpscRing<std::uint16_t> to_mapping_;            // estimator -> mapping (job index)
+  SpscRing<std::uint16_t> free_jobs_;             // mapping -> estimator (job index)
+  std::vector<MappingJob> jobs_;                  // allocated at start-up
+  MappingJob spare_job_{chain_.job_capacity()};   // a scan that is not mapped (live, busy)
   std::atomic<bool> lidar_done_{false};
   std::atomic<bool> imu_done_{false};
   std::atomic<bool> est_done_{false};
   std::atomic<bool> map_done_{false};
   std::atomic<bool> depth_report_due_{false};  ///< set by the estimator, logged by mapping
-  std::atomic<TimeNs> imu_watermark_{0};  // newest IMU sample the estimator has taken
-  std::uint64_t mapping_skipped_ = 0;  // estimator thread only
-  RunStats est_stats_;                 // estimator thread only
-  RunStats map_stats_;                 // mapping thread only
-  RunStats out_stats_;                 // output thread only
+  std::atomic<TimeNs> last_lidar_ns_{0};      // steady ns of the newest lidar datagram
+  TimeNs start_ns_ = steady_ns();             // sources open, threads about to start
+  std::atomic<TimeNs> imu_watermark_{0};       // newest IMU sample the estimator has taken
+  std::uint64_t mapping_skipped_ = 0;          // estimator thread only
+  RunStats est_stats_;                         // estimator thread only
+  RunStats map_stats_;                         // mapping thread only
+  RunStats out_stats_;                         // output thread only
   std::mutex warn_mutex_;
   std::vector<std::string> thread_warnings_;
 };
@@ -378,15 +403,14 @@ void run_threaded_pipeline(const Config& config, const PipelineOptions& options,
   p->run(stats, at_end);
 }
 
-void run_threaded_replay(const CliOptions& o, const Config& c, ReplayOutputs& out) {
-  auto lidar = open_lidar_capture(o.lidar, c.lidar);
-  auto imu = io::open_serial_log(o.imu);
+void run_threaded_replay(const CliOptions& o, const Config& c, HeldSource& lidar, HeldSource& imu,
+                         ReplayOutputs& out) {
   PipelineOptions po;
   po.speed = o.speed;
   po.realtime = o.realtime;
-  // A raw .mtb log has no receive times: anchor its SampleTimeFine at the first lidar time.
-  HeldSource first(open_lidar_capture(o.lidar, c.lidar));
-  const TimeNs anchor = first.peek() ? first.record().receive_time : 0;
+  // A raw .mtb log has no receive times: anchor its SampleTimeFine at the first lidar time
+  // (peeked: the capture is read once, so a FIFO works).
+  const TimeNs anchor = lidar.peek() ? lidar.record().receive_time : 0;
   bool anchored = false;
   po.on_imu_record = [anchor, anchored](io::SourceRecord& r, ImuFrontEnd& fe) mutable {
     if (!anchored && r.receive_time == 0) fe.set_replay_anchor(anchor);
@@ -399,8 +423,8 @@ void run_threaded_replay(const CliOptions& o, const Config& c, ReplayOutputs& ou
   sinks.mapped = out.mapped.get();
   const std::atomic<bool> never{false};
   run_threaded_pipeline(
-      c, po, *lidar, *imu, sinks, never, out.stats,
-      [&out](const EstimationChain& chain) { chain.mapper().save_map(out.dir / "map.pcd"); });
+      c, po, lidar, imu, sinks, never, out.stats,
+      [&out](const EstimationChain& chain) { chain.mapper().save_map(out.map_staging()); });
 }
 
 }  // namespace lins::app

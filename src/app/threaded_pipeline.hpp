@@ -21,7 +21,9 @@
 #include "lins/pipeline/realtime.hpp"
 #include "lins/pipeline/sd_notify.hpp"
 #include "lins/pipeline/spsc_ring.hpp"
+#include "memory_budget.hpp"
 #include "processing_chain.hpp"
+#include "replay_sources.hpp"
 #include "run_outputs.hpp"
 
 namespace lins::app {
@@ -41,7 +43,7 @@ struct PipelineOptions {
   std::size_t imu_ring = 4096;
   std::size_t scan_ring = 4;
   std::size_t update_ring = 16;
-  std::size_t mapping_jobs = 4;  ///< scans in flight between the estimator and mapping threads
+  std::size_t mapping_jobs = kMappingJobsInFlight;  ///< scans in flight between the estimator and mapping threads
   /// IMU bytes back to the device (Xsens configurator); called on the imu_rx thread.
   std::function<void(io::SourceRecord&, ImuFrontEnd&)> on_imu_record;
   io::Source* lidar_aux = nullptr;  ///< live: second socket (position / DIFOP port)
@@ -60,7 +62,8 @@ void run_threaded_pipeline(const Config& config, const PipelineOptions& options,
                            const std::atomic<bool>& stop, RunStats& stats,
                            const std::function<void(const EstimationChain&)>& at_end = {});
 
-/// linsd replay without --deterministic.
-void run_threaded_replay(const CliOptions& options, const Config& config, ReplayOutputs& out);
+/// linsd replay without --deterministic, from the inputs run_replay opened.
+void run_threaded_replay(const CliOptions& options, const Config& config, HeldSource& lidar,
+                         HeldSource& imu, ReplayOutputs& out);
 
 }  // namespace lins::app

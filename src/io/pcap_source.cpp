@@ -19,6 +19,7 @@ constexpr int kDltLinuxSll2 = 276;
 constexpr int kDltRawOpenBsd = 14;
 constexpr int kLinktypeRaw = 101;
 constexpr int kDltIpv4 = 228;
+constexpr std::uint64_t kRecordHeaderBytes = 16;  // pcap record header (ts, incl_len, orig_len)
 
 std::optional<LinkLayer> link_layer_of(int dlt) {
   switch (dlt) {
@@ -68,11 +69,14 @@ PcapSource::~PcapSource() {
 ReadStatus PcapSource::read(SourceRecord& out, std::chrono::milliseconds /*timeout*/) {
   if (done_) return ReadStatus::kEndOfStream;
   for (;;) {
-    const long offset = std::ftell(pcap_file(handle_));
+    // A FIFO or pipe cannot tell its position: count the bytes of the records read instead.
+    const long told = std::ftell(pcap_file(handle_));
+    const long offset = told >= 0 ? told : static_cast<long>(next_offset_);
     pcap_pkthdr* header = nullptr;
     const u_char* bytes = nullptr;
     const int rc = pcap_next_ex(handle_, &header, &bytes);
     if (rc != 1) return handle_read_failure(rc, offset);
+    next_offset_ = static_cast<std::uint64_t>(offset) + kRecordHeaderBytes + header->caplen;
     // Never read past the captured length.
     const ByteSpan frame(bytes, header->caplen);
     out.receive_time = static_cast<TimeNs>(header->ts.tv_sec) * kNsPerSec +

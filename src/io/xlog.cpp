@@ -73,8 +73,20 @@ XlogSource::XlogSource(std::filesystem::path path)
   file_ = std::fopen(path_.c_str(), "rb");
   if (file_ == nullptr)
     throw xlog_error(path_, std::string("cannot open: ") + std::strerror(errno));
+  read_header(0);
+}
+
+XlogSource::XlogSource(std::filesystem::path path, std::FILE* file_after_magic)
+    : path_(std::move(path)), name_("xlog:" + path_.string()), file_(file_after_magic) {
+  read_header(kXlogMagic.size());
+}
+
+void XlogSource::read_header(std::size_t magic_bytes_read) {
   std::array<std::uint8_t, kXlogFileHeaderSize> h{};
-  const std::size_t got = std::fread(h.data(), 1, h.size(), file_);
+  std::copy(kXlogMagic.begin(), kXlogMagic.begin() + static_cast<std::ptrdiff_t>(magic_bytes_read),
+            h.begin());
+  const std::size_t got = magic_bytes_read + std::fread(h.data() + magic_bytes_read, 1,
+                                                        h.size() - magic_bytes_read, file_);
   const auto close_and_throw = [&](const std::string& what) {
     std::fclose(file_);
     file_ = nullptr;
@@ -87,8 +99,10 @@ XlogSource::XlogSource(std::filesystem::path path)
   const auto header_size = load_le<std::uint16_t>(h, kHeaderSizeOffset);
   if (version != kXlogVersion) close_and_throw("unsupported version " + std::to_string(version));
   if (header_size < kXlogFileHeaderSize) close_and_throw("bad header size");
-  // A longer header (future fields) is skipped.
-  if (std::fseek(file_, header_size, SEEK_SET) != 0) close_and_throw("cannot seek past the header");
+  // A longer header (future fields) is skipped by reading it (no seek: FIFOs work).
+  for (std::size_t i = kXlogFileHeaderSize; i < header_size; ++i) {
+    if (std::fgetc(file_) == EOF) close_and_throw("short header");
+  }
   offset_ = header_size;
 }
 

@@ -19,6 +19,9 @@ class MtbSource final : public Source {
 
   /// Throws std::runtime_error naming the file when it cannot be opened.
   explicit MtbSource(std::filesystem::path path, std::size_t chunk_bytes = kDefaultChunk);
+  /// Takes `file` (owned from now on) after `prefix` was read from it (delivered first): the
+  /// input is opened once, so a FIFO or pipe works (open_serial_log).
+  MtbSource(std::filesystem::path path, std::FILE* file, ByteSpan prefix);
   ~MtbSource() override;
   MtbSource(const MtbSource&) = delete;
   MtbSource& operator=(const MtbSource&) = delete;
@@ -32,12 +35,14 @@ class MtbSource final : public Source {
   std::string name_;
   std::FILE* file_ = nullptr;
   std::vector<std::uint8_t> buffer_;
+  std::size_t prefix_bytes_ = 0;  ///< bytes at the start of buffer_ still to deliver
   bool done_ = false;
   SourceStats stats_;
 };
 
-/// Opens a serial log for replay: an XlogSource when the file starts with the .xlog magic,
-/// else an MtbSource (raw bytes). Throws std::runtime_error naming the file.
+/// Opens a serial log for replay, once (a FIFO or pipe works): an XlogSource when the file
+/// starts with the .xlog magic, else an MtbSource (raw bytes). Throws std::runtime_error
+/// naming the file.
 [[nodiscard]] std::unique_ptr<Source> open_serial_log(const std::filesystem::path& path);
 
 }  // namespace lins::io

@@ -23,7 +23,8 @@ struct PcapFilter {
 
 class PcapSource final : public Source {
  public:
-  /// Opens `path` (pcap, microsecond or nanosecond, either byte order). Throws
+  /// Opens `path` once (pcap, microsecond or nanosecond, either byte order; a FIFO or pipe
+  /// works: nothing seeks). Throws
   /// std::runtime_error naming the file when it cannot be opened, is not a pcap, or
   /// has an unsupported link type.
   explicit PcapSource(std::filesystem::path path, PcapFilter filter = {});
@@ -55,6 +56,7 @@ class PcapSource final : public Source {
   ::pcap* handle_ = nullptr;
   int link_type_ = 0;
   bool done_ = false;
+  std::uint64_t next_offset_ = 24;  ///< after the file header; advanced per record read
   std::optional<std::uint64_t> truncated_tail_offset_;
   SourceStats stats_;
 };

@@ -46,6 +46,9 @@ class XlogSource final : public Source {
  public:
   /// Throws std::runtime_error naming the file when it is missing or not an .xlog.
   explicit XlogSource(std::filesystem::path path);
+  /// Takes `file` (owned from now on), already read past the 8-byte magic: the input is opened
+  /// once and never seeks, so a FIFO or pipe works (open_serial_log).
+  XlogSource(std::filesystem::path path, std::FILE* file_after_magic);
   ~XlogSource() override;
   XlogSource(const XlogSource&) = delete;
   XlogSource& operator=(const XlogSource&) = delete;
@@ -61,6 +64,7 @@ class XlogSource final : public Source {
 
  private:
   ReadStatus cut_off(std::uint64_t offset, std::size_t got, std::size_t wanted);
+  void read_header(std::size_t magic_bytes_read);
 
   std::filesystem::path path_;
   std::string name_;
