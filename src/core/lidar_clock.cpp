@@ -49,11 +49,14 @@ TimeNs LidarClock::sensor_time(const LidarStamp& stamp, TimeNs reference, bool& 
   }
   have_last_ = true;
   last_us_ = stamp.us_past_hour;
-  const TimeNs t = resolve_hour(stamp.us_past_hour, reference);
+  // The hour: from the newest resolved sensor time once there is one (the sensor clock runs
+  // on), so a receive clock step of hours moves no packet by an hour and the offset estimator
+  // sees a continuous device clock, which makes the step a re-anchored receive step.
+  const TimeNs t = resolve_hour(stamp.us_past_hour, have_sensor_ ? last_sensor_ : reference);
   const TimeNs naive = floor_div(reference, kNsPerHour) * kNsPerHour +
                        static_cast<TimeNs>(stamp.us_past_hour) * kNsPerUs;
-  if (t != naive) {
-    ++stats_.hour_corrections;
+  if (std::llabs(t - naive) == kNsPerHour) {
+    ++stats_.hour_corrections;  // the receive clock's hour was +-1 h off the sensor's
   }
   return t;
 }
@@ -69,7 +72,11 @@ LidarTime LidarClock::resolve(const LidarStamp& stamp, TimeNs receive_time) {
   const TimeNs reference = receive - (locked_ ? 0 : stats_.offset_ns);
   TimeNs sensor = sensor_time(stamp, reference, out.valid);
   if (!out.valid) {
-    out.time = receive;
+    // An impossible stamp carries no time: the receive clock's, unless that is far from the
+    // newest packet (a receive step not yet absorbed), then the newest packet's time, so one
+    // bad stamp never opens a gap of hours.
+    const bool receive_near = latest_ == 0 || std::llabs(receive - latest_) <= kMaxInvalidGapNs;
+    out.time = receive_near ? receive : latest_;
     out.locked = locked_;
     return out;
   }
@@ -77,7 +84,7 @@ LidarTime LidarClock::resolve(const LidarStamp& stamp, TimeNs receive_time) {
     case ClockOffsetEstimator::Result::kReset:
       ++stats_.clock_steps;  // GPS lock gained/lost: start over from the receive clock
       if (stamp.kind == LidarStamp::Kind::kMicrosPastHour) {
-        sensor = resolve_hour(stamp.us_past_hour, receive);
+        sensor = resolve_hour(stamp.us_past_hour, receive);  // the sensor jumped: receive's hour
         offset_.reset();
         offset_.add(sensor, receive_time);
       }
@@ -88,6 +95,8 @@ LidarTime LidarClock::resolve(const LidarStamp& stamp, TimeNs receive_time) {
     default:
       break;
   }
+  have_sensor_ = true;
+  last_sensor_ = sensor;
   stats_.receive_correction_ns = offset_.receive_correction();
   stats_.offset_ns = offset_.offset_at(sensor);
   const bool now_locked = std::llabs(stats_.offset_ns) <= max_offset_ns_;

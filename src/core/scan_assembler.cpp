@@ -98,7 +98,9 @@ void ScanAssembler::account_gap(const PacketPoints& packet, TimeNs packet_time) 
   if (ref <= 0) {
     return;
   }
-  if (gap > 0.4 * ref && gap < 1.5 * ref) {
+  if (gap > static_cast<double>(kMaxCountedGapNs)) {
+    ++counters_.time_steps;  // a clock step or an outage, not ~1e6 packets lost in transit
+  } else if (gap > 0.4 * ref && gap < 1.5 * ref) {
     period_ns_ = period_ns_ > 0 ? period_ns_ + (gap - period_ns_) / 16.0 : gap;
   } else if (gap >= 1.5 * ref) {
     const auto lost = static_cast<std::uint32_t>(std::llround(gap / ref) - 1);
@@ -167,7 +169,7 @@ void ScanAssembler::add_points(const PacketPoints& packet, TimeNs packet_time) {
       continue;
     }
     if (!crossed && current_.max_azimuth >= 0 && current_.max_azimuth - rel > kHalfTurn) {
-      crossed = true;  // this point is the first of the next revolution
+      crossed = true;   // this point is the first of the next revolution
       complete(held_);  // a second cut within one window (tiny revolutions)
       held_ = current_;
       held_until_ = counters_.packets + kReorderWindow;

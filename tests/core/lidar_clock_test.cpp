@@ -201,3 +201,38 @@ TEST(core_lidar_clock, OutOfRangeStampIsFlagged) {
 
 }  // namespace
 }  // namespace lins
+
+namespace lins {
+namespace {
+
+// Issue 17: a receive clock step of hours is absorbed like a 1 s step (the hour comes from the
+// previous sensor time, so the device clock stays continuous): no packet moves by an hour.
+TEST(core_lidar_clock, ReceiveClockStepOfTwoHoursIsAbsorbed) {
+  for (const TimeNs step : {2 * kNsPerHour, -2 * kNsPerHour}) {
+    LidarClock clock(250 * kNsPerMs);
+    EXPECT_EQ(worst_error_with_host_step(clock, step, 2000, 6000), 0) << step;
+    EXPECT_EQ(clock.stats().receive_steps, 1U) << step;
+    EXPECT_EQ(clock.stats().clock_steps, 0U) << step;
+    EXPECT_LE(std::llabs(clock.stats().receive_correction_ns + step), kNsPerUs) << step;
+  }
+}
+
+// An out-of-range stamp right after an unabsorbed receive step takes the newest packet's time,
+// not the receive time hours away.
+TEST(core_lidar_clock, OutOfRangeStampAfterAReceiveStepKeepsTheNewestTime) {
+  LidarClock clock(250 * kNsPerMs);
+  const TimeNs period = 1'327'104;
+  TimeNs last = 0;
+  for (int n = 0; n < 100; ++n) {
+    const TimeNs t = kHour0 + 600 * kNsPerSec + n * period;
+    last = clock.resolve(velodyne(t), t + 200'000).time;
+  }
+  LidarStamp bad;
+  bad.us_past_hour = 0xFFFFFFFFU;
+  const LidarTime r = clock.resolve(bad, kHour0 + 600 * kNsPerSec + 2 * kNsPerHour);
+  EXPECT_FALSE(r.valid);
+  EXPECT_EQ(r.time, last);
+}
+
+}  // namespace
+}  // namespace lins

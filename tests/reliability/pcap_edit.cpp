@@ -49,4 +49,12 @@ void shift_vlp16_stamp(UdpRecord& r, std::int64_t delta_us) {
   }
 }
 
+void set_vlp16_stamp(UdpRecord& r, std::uint32_t raw) {
+  if (r.data.size() != vlp16_layout::kDataPacketSize) return;
+  for (std::size_t i = 0; i < 4; ++i) {
+    r.data[vlp16_layout::kTimestampOffset + i] =
+        static_cast<std::uint8_t>((raw >> (8 * i)) & 0xFFU);
+  }
+}
+
 }  // namespace lins::reliability

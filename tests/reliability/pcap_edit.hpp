@@ -28,5 +28,7 @@ void write_pcap(const std::filesystem::path& path, const std::vector<UdpRecord>&
 /// Adds `delta_us` (mod one hour) to the microseconds-past-the-hour stamp of a VLP-16
 /// data (offset 1200) or position (offset 198) packet.
 void shift_vlp16_stamp(UdpRecord& r, std::int64_t delta_us);
+/// Overwrites the microseconds-past-the-hour stamp of a VLP-16 data packet (e.g. 0xFFFFFFFF).
+void set_vlp16_stamp(UdpRecord& r, std::uint32_t raw);
 
 }  // namespace lins::reliability

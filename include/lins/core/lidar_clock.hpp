@@ -7,7 +7,8 @@
 // `max_offset` (sensor not GPS locked, or a wrong host clock) the clock reports "unlocked" and
 // maps the sensor's time onto the receive clock (sensor spacing kept, offset tracked). A step of
 // the receive clock (sensor stamps running on across it) is absorbed: the receive clock is
-// re-anchored, counted in receive_steps, and the resolved times do not step.
+// re-anchored, counted in receive_steps, and the resolved times do not step: after the first
+// packet the hour comes from the previous sensor time, so this holds for steps of hours too.
 #pragma once
 
 #include <cstdint>
@@ -42,6 +43,8 @@ struct LidarClockStats {
 class LidarClock {
  public:
   static constexpr TimeNs kHalfHour = kNsPerHour / 2;
+  /// An invalid stamp takes the receive time only within this of the newest packet's time.
+  static constexpr TimeNs kMaxInvalidGapNs = kNsPerSec;
 
   /// `max_offset_ns`: |receive - sensor| above this = unlocked.
   explicit LidarClock(TimeNs max_offset_ns = 250 * kNsPerMs, const ClockOffsetConfig& offset = {});
@@ -65,6 +68,8 @@ class LidarClock {
   bool have_last_ = false;
   std::uint32_t last_us_ = 0;
   TimeNs latest_ = 0;
+  bool have_sensor_ = false;  ///< a valid stamp was resolved: the next hour comes from it
+  TimeNs last_sensor_ = 0;    ///< newest resolved sensor time
   LidarClockStats stats_;
 };
 

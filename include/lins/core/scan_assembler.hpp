@@ -35,12 +35,17 @@ struct ScanAssemblerCounters {
   std::uint64_t late_points = 0;        ///< previous revolution's points after its window: dropped
   std::uint64_t reordered_packets = 0;  ///< out of order but merged into the scan it belongs to
   std::uint64_t forced_cuts = 0;        ///< scans ended by max_scan_duration (no cut crossing)
-  std::uint64_t time_steps = 0;         ///< packet time went back by more than max_scan_duration
+  std::uint64_t time_steps = 0;  ///< packet time went back by more than max_scan_duration, or
+                                 ///< forward by more than kMaxCountedGapNs (not counted missing)
   std::uint64_t duplicate_packets = 0;  ///< same time as the previous packet: dropped
 };
 
 class ScanAssembler {
  public:
+  /// A forward gap longer than this between packets is a time step (clock step or outage),
+  /// counted in time_steps, not as missing packets.
+  static constexpr TimeNs kMaxCountedGapNs = 10 * kNsPerSec;
+
   /// Packets after a cut during which the cut scan still accepts out-of-order packets (VLP-16 at
   /// 600 rpm: 4 x 1.33 ms of extra scan latency; a swap of neighbours needs 1).
   static constexpr std::uint64_t kReorderWindow = 4;
