@@ -84,13 +84,34 @@ bool PosePublisher::publish(const PoseSample& pose, TimeNs now) noexcept {
 void PosePublisher::tick(TimeNs now) noexcept {
   if (config_.format != PoseFormat::kMavlink) return;
   if (heartbeat_sent_ && now - last_heartbeat_ < kNsPerSec) return;
+  (void)send_heartbeat(mavlink_system_status(last_status_), now);
+}
+
+bool PosePublisher::send_heartbeat(std::uint8_t system_status, TimeNs now) noexcept {
   heartbeat_sent_ = true;
   last_heartbeat_ = now;
   MavlinkHeartbeat hb;
-  hb.system_status = mavlink_system_status(last_status_);
+  hb.system_status = system_status;
   const MavlinkHeader h{mav_sequence_++, config_.system_id, config_.component_id};
   const std::size_t n = encode_mavlink_heartbeat(hb, h, mav_buffer_);
-  if (send(mav_buffer_.data(), n)) ++stats_.heartbeats;
+  const bool ok = send(mav_buffer_.data(), n);
+  if (ok) ++stats_.heartbeats;
+  return ok;
+}
+
+bool PosePublisher::publish_status(const StatusMessage& status, TimeNs now) noexcept {
+  bool ok = false;
+  if (config_.format == PoseFormat::kLinsd) {
+    StatusMessage m = status;
+    m.sequence = status_sequence_++;  // its own counter: pose sequence numbers count poses
+    encode_status_message(m, status_buffer_);
+    ok = send(status_buffer_.data(), status_buffer_.size());
+  } else {
+    const bool lost = status.state == StreamState::kImuLost;
+    ok = send_heartbeat(lost ? kMavStateCritical : kMavStateStandby, now);
+  }
+  if (ok) ++stats_.status_sent;
+  return ok;
 }
 
 }  // namespace lins::pipeline

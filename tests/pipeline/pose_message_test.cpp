@@ -118,3 +118,41 @@ TEST(pipeline_pose_message, ReportsLengthMagicVersionAndStatusErrors) {
 
 }  // namespace
 }  // namespace lins::pipeline
+
+namespace lins::pipeline {
+namespace {
+
+// The status message (issue 17): round trip, every corrupted byte rejected, and a pose reader
+// skips it (bad magic) instead of taking it for a pose.
+TEST(pipeline_status_message, RoundTripAndPoseReadersSkipIt) {
+  StatusMessage m;
+  m.state = StreamState::kImuLost;
+  m.sensors = kStatusSensorLidar;
+  m.sequence = 4'000'000'123U;
+  m.time = 1'700'000'000'123'456'789LL;
+  m.imu_silent_ms = 1234;
+  m.lidar_silent_ms = kSilentNever;
+  StatusMessageBytes b{};
+  encode_status_message(m, b);
+  const auto d = decode_status_message(ByteSpan(b));
+  ASSERT_TRUE(d);
+  EXPECT_EQ(d->state, m.state);
+  EXPECT_EQ(d->sensors, m.sensors);
+  EXPECT_EQ(d->sequence, m.sequence);
+  EXPECT_EQ(d->time, m.time);
+  EXPECT_EQ(d->imu_silent_ms, m.imu_silent_ms);
+  EXPECT_EQ(d->lidar_silent_ms, m.lidar_silent_ms);
+  EXPECT_EQ(decode_pose_message(ByteSpan(b)).error(), PoseDecodeError::kTooShort);
+  EXPECT_FALSE(looks_like_pose_message(ByteSpan(b)));
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    StatusMessageBytes c = b;
+    c[i] ^= 0x10;
+    EXPECT_FALSE(decode_status_message(ByteSpan(c))) << "byte " << i;
+  }
+  PoseMessageBytes pose{};
+  encode_pose_message(PoseMessage{}, pose);
+  EXPECT_EQ(decode_status_message(ByteSpan(pose)).error(), PoseDecodeError::kTooLong);
+}
+
+}  // namespace
+}  // namespace lins::pipeline

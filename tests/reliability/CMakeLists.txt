@@ -13,7 +13,15 @@ if(TARGET lins-sim AND TARGET linsd AND TARGET lins-eval AND TARGET lins-decode)
       estimator_faults_test.cpp
       bad_input_test.cpp
       determinism_test.cpp
-    LIBS lins_io lins_velodyne lins_xsens)
+      daemon_process.cpp
+      signals_test.cpp
+      config_files_test.cpp
+      files_test.cpp
+      pcap_integrity_test.cpp
+      clock_steps_test.cpp
+      silence_test.cpp
+      counters_test.cpp
+    LIBS lins_io lins_velodyne lins_xsens lins_pipeline util)
   target_compile_definitions(reliability_test PRIVATE
     LINS_SIM_EXE="$<TARGET_FILE:lins-sim>"
     LINS_EVAL_EXE="$<TARGET_FILE:lins-eval>"

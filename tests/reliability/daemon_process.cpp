@@ -108,15 +108,17 @@ std::uint16_t free_loopback_port() {
 
 std::filesystem::path write_loopback_run_config(const std::filesystem::path& dir,
                                                 const std::string& imu_device,
-                                                std::uint16_t pose_port,
-                                                const std::string& format) {
+                                                std::uint16_t pose_port, const std::string& format,
+                                                std::uint16_t lidar_port,
+                                                const std::string& sensor_address) {
   const std::filesystem::path cfg = dir / "run.yaml";
-  std::ofstream(cfg) << "lidar:\n  bind_address: \"127.0.0.1\"\n  sensor_address: \"\"\n"
-                     << "  port: " << free_loopback_port()
+  std::ofstream(cfg) << "lidar:\n  bind_address: \"127.0.0.1\"\n  sensor_address: \""
+                     << sensor_address << "\"\n  port: "
+                     << (lidar_port != 0 ? lidar_port : free_loopback_port())
                      << "\n  aux_port: " << free_loopback_port() << "\nimu:\n  device: \""
-                     << imu_device
-                     << "\"\n  configure_device: false\noutput:\n  destination: \"127.0.0.1:"
-                     << pose_port << "\"\n  format: " << format << "\n";
+                     << imu_device << "\"\n  configure_device: false\noutput:\n"
+                     << "  destination: \"127.0.0.1:" << pose_port << "\"\n  format: " << format
+                     << "\n";
   return cfg;
 }
 

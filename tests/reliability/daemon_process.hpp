@@ -60,11 +60,14 @@ class LoopbackUdpSocket {
 /// A free UDP port on 127.0.0.1 (bound, then released).
 std::uint16_t free_loopback_port();
 
-/// A `linsd run` configuration on loopback: lidar ports free, the IMU on `imu_device` (need
-/// not exist), poses to 127.0.0.1:`pose_port`, format `format`, written to `dir`/run.yaml.
+/// A `linsd run` configuration on loopback: the lidar on `lidar_port` (0: a free one; the aux
+/// port is free) accepting `sensor_address` ("" = any), the IMU on `imu_device` (need not
+/// exist), poses to 127.0.0.1:`pose_port`, format `format`, written to `dir`/run.yaml.
 std::filesystem::path write_loopback_run_config(const std::filesystem::path& dir,
                                                 const std::string& imu_device,
                                                 std::uint16_t pose_port,
-                                                const std::string& format = "linsd");
+                                                const std::string& format = "linsd",
+                                                std::uint16_t lidar_port = 0,
+                                                const std::string& sensor_address = "");
 
 }  // namespace lins::reliability

@@ -99,6 +99,10 @@ class Listener {
       emit(m->pose, m->sequence, now);
       return;
     }
+    if (opt_.format != "mavlink" && looks_like_status_message(data)) {
+      handle_status(data);
+      return;
+    }
     if (opt_.format == "linsd" || data.empty() || data[0] != kMavlinkStxV2) {
       ++errors_["unrecognised datagram"];
       return;
@@ -117,9 +121,9 @@ class Listener {
   void report(const char* when) const {
     const listen::SequenceTracker& s = linsd_seq_.received() > 0 ? linsd_seq_ : mav_seq_;
     std::fprintf(stderr,
-                 "[%s] datagrams=%llu poses=%llu heartbeats=%llu gaps=%llu missing=%llu "
-                 "reordered=%llu latency %s\n",
-                 when, ull(datagrams_), ull(poses_), ull(heartbeats_), ull(s.gaps()),
+                 "[%s] datagrams=%llu poses=%llu status=%llu heartbeats=%llu gaps=%llu "
+                 "missing=%llu reordered=%llu latency %s\n",
+                 when, ull(datagrams_), ull(poses_), ull(status_), ull(heartbeats_), ull(s.gaps()),
                  ull(s.missing()), ull(s.duplicates_or_reordered()), latency_.summary().c_str());
     for (const auto& [what, n] : errors_)
       std::fprintf(stderr, "[%s]   %s: %llu\n", when, what.c_str(), ull(n));
@@ -136,14 +140,15 @@ class Listener {
     char buf[1024];
     std::snprintf(buf, sizeof buf,
                   "{\"protocol\": \"%s\", \"datagrams\": %llu, \"poses\": %llu, "
+                  "\"status\": %llu, "
                   "\"heartbeats\": %llu, \"errors\": %llu, \"first_sequence\": %llu, "
                   "\"last_sequence\": %llu, \"gaps\": %llu, \"missing\": %llu, "
                   "\"reordered\": %llu, \"latency_n\": %zu, \"latency_p50_ms\": %.6f, "
                   "\"latency_p99_ms\": %.6f, \"latency_max_ms\": %.6f}\n",
-                  linsd ? "linsd" : "mavlink", ull(datagrams_), ull(poses_), ull(heartbeats_),
-                  ull(errors), ull(s.first()), ull(s.last()), ull(s.gaps()), ull(s.missing()),
-                  ull(s.duplicates_or_reordered()), latency_.count(), latency_.quantile(0.5) * 1e3,
-                  latency_.quantile(0.99) * 1e3, mx * 1e3);
+                  linsd ? "linsd" : "mavlink", ull(datagrams_), ull(poses_), ull(status_),
+                  ull(heartbeats_), ull(errors), ull(s.first()), ull(s.last()), ull(s.gaps()),
+                  ull(s.missing()), ull(s.duplicates_or_reordered()), latency_.count(),
+                  latency_.quantile(0.5) * 1e3, latency_.quantile(0.99) * 1e3, mx * 1e3);
     out << buf;
     if (!out) throw std::runtime_error("cannot write " + path);
   }
@@ -152,6 +157,24 @@ class Listener {
 
  private:
   static unsigned long long ull(std::uint64_t v) { return v; }
+
+  /// linsd status message (no pose to send): counted and printed; its sequence is its own.
+  void handle_status(ByteSpan data) {
+    const auto m = decode_status_message(data);
+    if (!m) {
+      ++errors_[std::string("linsd status: ") + to_string(m.error())];
+      return;
+    }
+    ++status_;
+    if (!opt_.quiet) {
+      const auto ms = [](std::uint32_t v) {
+        return v == kSilentNever ? std::string("never") : std::to_string(v) + " ms";
+      };
+      std::printf("%llu status %s imu %s lidar %s\n", ull(m->sequence),
+                  m->state == StreamState::kNoImuYet ? "no-imu-yet" : "imu-lost",
+                  ms(m->imu_silent_ms).c_str(), ms(m->lidar_silent_ms).c_str());
+    }
+  }
 
   void handle_mavlink(const MavlinkFrame& f, TimeNs now) {
     report_gap(mav_seq_.record(f.header.sequence), "mavlink");
@@ -198,6 +221,7 @@ class Listener {
   std::uint64_t datagrams_ = 0;
   std::uint64_t poses_ = 0;
   std::uint64_t heartbeats_ = 0;
+  std::uint64_t status_ = 0;  ///< linsd status messages (no pose to send)
   std::map<std::string, std::uint64_t> errors_;
 };
 

@@ -60,4 +60,48 @@ void encode_pose_message(const PoseMessage& msg, PoseMessageBytes& out) noexcept
 /// True when the first bytes look like a linsd pose message (for format detection).
 [[nodiscard]] bool looks_like_pose_message(ByteSpan data) noexcept;
 
+// --- the status message (docs/pose-protocol.md, "Status message"): sent at 10 Hz while there
+// is no pose to send (no IMU data, filter not initialised). Its own magic "LNSS", so a reader
+// of pose messages rejects it as kBadMagic (skips it) and never takes it for a pose.
+namespace status_offset {
+inline constexpr std::size_t kMagic = 0;        // 4 bytes "LNSS"
+inline constexpr std::size_t kVersion = 4;      // u8 1
+inline constexpr std::size_t kState = 5;        // u8 StreamState
+inline constexpr std::size_t kSensors = 6;      // u8 bit 0 IMU receiving, bit 1 lidar receiving
+inline constexpr std::size_t kReserved = 7;     // u8 0
+inline constexpr std::size_t kSequence = 8;     // u32, the status messages' own counter
+inline constexpr std::size_t kTimestamp = 12;   // i64 ns, host CLOCK_REALTIME
+inline constexpr std::size_t kImuSilent = 20;   // u32 ms since the last IMU sample
+inline constexpr std::size_t kLidarSilent = 24; // u32 ms since the last lidar datagram
+inline constexpr std::size_t kChecksum = 28;    // u32 CRC-32C of bytes [0, 28)
+}  // namespace status_offset
+
+inline constexpr std::size_t kStatusMessageSize = 32;
+inline constexpr std::array<std::uint8_t, 4> kStatusMagic{'L', 'N', 'S', 'S'};
+inline constexpr std::uint8_t kStatusSensorImu = 0x01;
+inline constexpr std::uint8_t kStatusSensorLidar = 0x02;
+inline constexpr std::uint32_t kSilentNever = 0xFFFFFFFFU;  ///< never received since the start
+
+/// Why there is no pose (a pose goes out per IMU sample, so: no IMU data): 0 none since the
+/// start, 1 the IMU data stopped.
+enum class StreamState : std::uint8_t { kNoImuYet = 0, kImuLost = 1 };
+inline constexpr std::uint8_t kStreamStateCount = 2;
+
+struct StatusMessage {
+  StreamState state = StreamState::kNoImuYet;
+  std::uint8_t sensors = 0;  ///< kStatusSensorImu | kStatusSensorLidar
+  std::uint32_t sequence = 0;
+  TimeNs time = 0;
+  std::uint32_t imu_silent_ms = kSilentNever;
+  std::uint32_t lidar_silent_ms = kSilentNever;
+};
+
+using StatusMessageBytes = std::array<std::uint8_t, kStatusMessageSize>;
+
+void encode_status_message(const StatusMessage& msg, StatusMessageBytes& out) noexcept;
+/// Same rules as decode_pose_message (kBadStatus: state out of range).
+[[nodiscard]] Expected<StatusMessage, PoseDecodeError> decode_status_message(
+    ByteSpan data) noexcept;
+[[nodiscard]] bool looks_like_status_message(ByteSpan data) noexcept;
+
 }  // namespace lins::pipeline
