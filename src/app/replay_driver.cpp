@@ -132,6 +132,31 @@ class DeterministicReplay {
   TimeNs last_imu_time_ = 0;
 };
 
+/// linsd replay without --deterministic: the threaded wiring, from the inputs run_replay opened.
+void run_threaded_replay(const CliOptions& o, const Config& c, HeldSource& lidar, HeldSource& imu,
+                         ReplayOutputs& out) {
+  PipelineOptions po;
+  po.speed = o.speed;
+  po.realtime = o.realtime;
+  // A raw .mtb log has no receive times: anchor its SampleTimeFine at the first lidar time
+  // (peeked: the capture is read once, so a FIFO works).
+  const TimeNs anchor = lidar.peek() ? lidar.record().receive_time : 0;
+  bool anchored = false;
+  po.on_imu_record = [anchor, anchored](io::SourceRecord& r, ImuFrontEnd& fe) mutable {
+    if (!anchored && r.receive_time == 0) fe.set_replay_anchor(anchor);
+    anchored = true;
+  };
+  PipelineSinks sinks;
+  sinks.publisher = out.publisher.get();
+  sinks.poses = out.poses.get();
+  sinks.odometry = out.odometry.get();
+  sinks.mapped = out.mapped.get();
+  const std::atomic<bool> never{false};
+  run_threaded_pipeline(
+      c, po, lidar, imu, sinks, never, out.stats,
+      [&out](const EstimationChain& chain) { chain.mapper().save_map(out.map_staging()); });
+}
+
 /// Why a finished replay is not a result (empty = it is).
 std::string replay_failure(const CliOptions& o, const HeldSource& lidar, const HeldSource& imu,
                            const RunStats& stats) {

@@ -7,8 +7,6 @@
 #include <optional>
 #include <thread>
 
-#include "lins/io/mtb_source.hpp"
-#include "replay_sources.hpp"
 #include "sensor_frontends.hpp"
 #include "sensor_watch.hpp"
 
@@ -382,8 +380,8 @@ class Pipeline {
   std::atomic<bool> est_done_{false};
   std::atomic<bool> map_done_{false};
   std::atomic<bool> depth_report_due_{false};  ///< set by the estimator, logged by mapping
-  std::atomic<TimeNs> last_lidar_ns_{0};      // steady ns of the newest lidar datagram
-  TimeNs start_ns_ = steady_ns();             // sources open, threads about to start
+  std::atomic<TimeNs> last_lidar_ns_{0};       // steady ns of the newest lidar datagram
+  TimeNs start_ns_ = steady_ns();              // sources open, threads about to start
   std::atomic<TimeNs> imu_watermark_{0};       // newest IMU sample the estimator has taken
   std::uint64_t mapping_skipped_ = 0;          // estimator thread only
   RunStats est_stats_;                         // estimator thread only
@@ -401,30 +399,6 @@ void run_threaded_pipeline(const Config& config, const PipelineOptions& options,
                            const std::function<void(const EstimationChain&)>& at_end) {
   auto p = std::make_unique<Pipeline>(config, options, lidar, imu, sinks, stop);
   p->run(stats, at_end);
-}
-
-void run_threaded_replay(const CliOptions& o, const Config& c, HeldSource& lidar, HeldSource& imu,
-                         ReplayOutputs& out) {
-  PipelineOptions po;
-  po.speed = o.speed;
-  po.realtime = o.realtime;
-  // A raw .mtb log has no receive times: anchor its SampleTimeFine at the first lidar time
-  // (peeked: the capture is read once, so a FIFO works).
-  const TimeNs anchor = lidar.peek() ? lidar.record().receive_time : 0;
-  bool anchored = false;
-  po.on_imu_record = [anchor, anchored](io::SourceRecord& r, ImuFrontEnd& fe) mutable {
-    if (!anchored && r.receive_time == 0) fe.set_replay_anchor(anchor);
-    anchored = true;
-  };
-  PipelineSinks sinks;
-  sinks.publisher = out.publisher.get();
-  sinks.poses = out.poses.get();
-  sinks.odometry = out.odometry.get();
-  sinks.mapped = out.mapped.get();
-  const std::atomic<bool> never{false};
-  run_threaded_pipeline(
-      c, po, lidar, imu, sinks, never, out.stats,
-      [&out](const EstimationChain& chain) { chain.mapper().save_map(out.map_staging()); });
 }
 
 }  // namespace lins::app

@@ -23,7 +23,6 @@
 #include "lins/pipeline/spsc_ring.hpp"
 #include "memory_budget.hpp"
 #include "processing_chain.hpp"
-#include "replay_sources.hpp"
 #include "run_outputs.hpp"
 
 namespace lins::app {
@@ -62,8 +61,5 @@ void run_threaded_pipeline(const Config& config, const PipelineOptions& options,
                            const std::atomic<bool>& stop, RunStats& stats,
                            const std::function<void(const EstimationChain&)>& at_end = {});
 
-/// linsd replay without --deterministic, from the inputs run_replay opened.
-void run_threaded_replay(const CliOptions& options, const Config& config, HeldSource& lidar,
-                         HeldSource& imu, ReplayOutputs& out);
 
 }  // namespace lins::app
