@@ -183,3 +183,62 @@ TEST(io_mtb, RealRawCaptureIsReplayedWhole) {
 
 }  // namespace
 }  // namespace lins::io
+
+#include <sys/stat.h>
+
+#include <thread>
+
+namespace lins::io {
+namespace {
+
+/// Writes `bytes` into the FIFO `path` from a thread (the reader opens it once).
+std::thread feed_fifo(const std::filesystem::path& path, Bytes bytes) {
+  return std::thread([path, bytes = std::move(bytes)] {
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    if (f == nullptr) return;
+    std::fwrite(bytes.data(), 1, bytes.size(), f);
+    std::fclose(f);
+  });
+}
+
+// Issue 17: open_serial_log opens the input once and never seeks, so a FIFO replays like the
+// file: an .xlog (its magic read once, header skipped by reading) and a raw .mtb (the probed
+// bytes delivered first).
+TEST(io_serial_log, OpensAFifoOnceForXlogAndMtb) {
+  test::TempDir dir("serial_log_fifo");
+  const auto xlog = dir.file("a.xlog");
+  {
+    XlogWriter w(xlog);
+    for (int i = 0; i < 20; ++i) EXPECT_TRUE(w.write(1000 + i, test::pattern(100, 7)));
+  }
+  const std::string xbytes = lins::test::read_file(xlog);
+  const Bytes raw = test::pattern(10'000, 3);
+  struct Input {
+    Bytes bytes;
+    bool xlog;
+  };
+  for (const Input& in : {Input{Bytes(xbytes.begin(), xbytes.end()), true}, Input{raw, false}}) {
+    const auto fifo = dir.file("input.fifo");
+    std::filesystem::remove(fifo);
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    std::thread writer = feed_fifo(fifo, in.bytes);
+    auto src = open_serial_log(fifo);
+    Bytes got;
+    SourceRecord rec;
+    std::size_t records = 0;
+    while (src->read(rec, 0ms) == ReadStatus::kOk) {
+      got.insert(got.end(), rec.data.begin(), rec.data.end());
+      ++records;
+    }
+    writer.join();
+    if (in.xlog) {
+      EXPECT_EQ(records, 20U);
+      EXPECT_EQ(got.size(), 20U * 100U);
+    } else {
+      EXPECT_EQ(got, raw);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace lins::io
