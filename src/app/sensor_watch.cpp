@@ -49,7 +49,10 @@ std::optional<pipeline::StatusMessage> SensorWatch::poll(TimeNs now, TimeNs last
   if (now - quiet_since < kStatusPeriodNs || now - last_status_ < kStatusPeriodNs) {
     return std::nullopt;
   }
-  last_status_ = now;
+  // A fixed 100 ms cadence (not 100 ms after the last loop wake-up): 10 Hz on average however
+  // late the output loop polls.
+  last_status_ =
+      last_status_ == 0 ? now : std::max(last_status_ + kStatusPeriodNs, now - kStatusPeriodNs);
   pipeline::StatusMessage m;
   m.state = last_pose_ == 0 ? pipeline::StreamState::kNoImuYet : pipeline::StreamState::kImuLost;
   m.time = realtime_ns();

@@ -56,7 +56,13 @@ std::string run_and_send(const std::string& name, const std::string& sensor_addr
 TEST(ReliabilityCounters, SourceFilterDropsAreReported) {
   const std::string log = run_and_send("FilterDropsReported", "10.9.9.9", 1206, 7);
   EXPECT_NE(log.find("  source.lidar.filtered: 7"), std::string::npos) << log;
-  EXPECT_NE(log.find("filtered 7 (+"), std::string::npos) << "periodic line\n" << log;
+  // The periodic line comes at the first change (then at most once a minute): 1..7 drops.
+  const auto line = log.find(": filtered ");
+  ASSERT_NE(line, std::string::npos) << "periodic line\n" << log;
+  EXPECT_NE(log.rfind("source ", line), std::string::npos) << log;
+  const long n = std::strtol(log.c_str() + line + 11, nullptr, 10);
+  EXPECT_GE(n, 1);
+  EXPECT_LE(n, 7);
 }
 
 TEST(ReliabilityCounters, OversizeDatagramsAreReported) {
