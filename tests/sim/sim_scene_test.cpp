@@ -108,8 +108,7 @@ TEST_P(SimSceneGrid, GridWalkMatchesBruteForce) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllScenes, SimSceneGrid,
-                         ::testing::Values(SceneKind::kCity, SceneKind::kPort, SceneKind::kPark,
-                                           SceneKind::kForest, SceneKind::kParking));
+                         ::testing::ValuesIn(all_scene_kinds().begin(), all_scene_kinds().end()));
 
 TEST(SimScene, SameSeedSameSceneDifferentSeedDifferentScene) {
   const SimWorld a = make_world(SceneKind::kCity, 1, 10.0);

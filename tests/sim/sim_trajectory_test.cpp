@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "tests/sim/sim_scene_probe.hpp"
 #include "tools/lins-sim/imu_model.hpp"
 #include "tools/lins-sim/planar_path.hpp"
 #include "tools/lins-sim/scene_catalog.hpp"
@@ -18,37 +19,38 @@ Eigen::Vector3d vee(const Eigen::Matrix3d& m) {
 }
 
 class SimTrajectory : public ::testing::TestWithParam<SceneKind> {};
+class SimTrajectoryAnyScene : public ::testing::TestWithParam<SceneKind> {};
 
-// Central differences of position / velocity / orientation agree with the closed forms.
-TEST_P(SimTrajectory, DerivativesMatchFiniteDifferences) {
+// Central differences of position / velocity / orientation agree with the closed forms, so the
+// IMU (specific force R^T (a + g), body rate) measures exactly the ground truth's derivatives;
+// also with the off-road 30..100 Hz vibration (hence the 10 us step: its truncation error
+// stays below the tolerance up to 100 Hz).
+TEST_P(SimTrajectoryAnyScene, DerivativesMatchFiniteDifferences) {
   const SimWorld w = make_world(GetParam(), 7, 60.0);
-  const double h = 1e-4;
-  for (double t = 3.5; t < 60.0; t += 1.37) {
+  const double h = 1e-5;
+  const Eigen::Vector3d g(0.0, 0.0, kGravity);
+  for (double t = 0.5; t < 60.0; t += 1.37) {
     const TrajectoryState a = w.trajectory->at(t - h);
     const TrajectoryState b = w.trajectory->at(t + h);
     const TrajectoryState c = w.trajectory->at(t);
     EXPECT_LT(((b.p - a.p) / (2 * h) - c.v).norm(), 1e-5) << "t=" << t;
     EXPECT_LT(((b.v - a.v) / (2 * h) - c.a).norm(), 1e-4) << "t=" << t;
+    const Eigen::Vector3d f_fd = c.R.transpose() * ((b.v - a.v) / (2 * h) + g);
+    EXPECT_LT((f_fd - c.specific_force()).norm(), 1e-4) << "t=" << t;
     const Eigen::Vector3d w_fd = vee(c.R.transpose() * (b.R - a.R) / (2 * h));
     EXPECT_LT((w_fd - c.omega_body).norm(), 1e-5) << "t=" << t;
   }
 }
 
+INSTANTIATE_TEST_SUITE_P(AllScenes, SimTrajectoryAnyScene,
+                         ::testing::ValuesIn(all_scene_kinds().begin(), all_scene_kinds().end()));
+
 // C2: acceleration and angular rate change by at most jerk * dt between nearby samples.
 TEST_P(SimTrajectory, AccelerationAndRateAreContinuous) {
   const SimWorld w = make_world(GetParam(), 3, 60.0);
-  const double dt = 1e-3;
-  TrajectoryState prev = w.trajectory->at(0.0);
-  double max_da = 0.0;
-  double max_dw = 0.0;
-  for (double t = dt; t < 60.0; t += dt) {
-    const TrajectoryState s = w.trajectory->at(t);
-    max_da = std::max(max_da, (s.a - prev.a).norm());
-    max_dw = std::max(max_dw, (s.omega_body - prev.omega_body).norm());
-    prev = s;
-  }
-  EXPECT_LT(max_da, 0.1);   // < 100 m/s^3 of jerk anywhere
-  EXPECT_LT(max_dw, 0.02);  // < 20 rad/s^2
+  const test::StepChange change = test::max_step_change(*w.trajectory, 60.0, 1e-3);
+  EXPECT_LT(change.accel, 0.1);  // < 100 m/s^3 of jerk anywhere
+  EXPECT_LT(change.rate, 0.02);  // < 20 rad/s^2
 }
 
 TEST_P(SimTrajectory, StartsAtRestThenDrivesLikeAGroundVehicle) {
@@ -84,7 +86,7 @@ INSTANTIATE_TEST_SUITE_P(AllScenes, SimTrajectory,
 TEST(SimPath, LapsCloseExactlyOnTheStart) {
   for (const SceneKind k : {SceneKind::kCity, SceneKind::kPark, SceneKind::kParking,
                             SceneKind::kForest, SceneKind::kPort}) {
-    const RouteSpec spec = route_spec(k);
+    const RouteSpec spec = route_spec(k, 1);
     const PlanarPath path(route_waypoints(spec, 2), spec.turn_radius);
     const PlanarState a = path.at(0.0);
     const PlanarState b = path.at(path.length());

@@ -11,6 +11,10 @@ add_library(lins_sim STATIC
   scene_catalog.cpp
   scene_sites_urban.cpp
   scene_sites_open.cpp
+  scene_parts.cpp
+  scene_layouts.cpp
+  scene_sites_built.cpp
+  scene_sites_terrain.cpp
   sim_world.cpp
   imu_model.cpp
   lidar_spec.cpp

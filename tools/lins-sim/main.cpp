@@ -1,4 +1,4 @@
-// lins-sim --scene city|port|park|forest|parking --seconds S --seed N --out DIR
+// lins-sim --scene NAME --seconds S --seed N --out DIR   (lins-sim --list-scenes: the names)
 //          [--lidar vlp16|rs16] [--imu-rate 100|200|400] [--return strongest|dual]
 //          [--live [--live-lidar-port P] [--live-aux-port P] [--live-speed F] [--live-lead S]
 //                  [--live-config FILE]]
@@ -187,8 +187,9 @@ int run_live(const po::variables_map& vm, SimOptions options) {
 
 int main(int argc, char** argv) {
   po::options_description opts("lins-sim options");
-  opts.add_options()("help,h", "show this help")("scene", po::value<std::string>()->required(),
-                                                 "city | port | park | forest | parking")(
+  opts.add_options()("help,h", "show this help")(
+      "list-scenes", "print the scene names, one a line, and exit")(
+      "scene", po::value<std::string>()->required(), "scene name (see --list-scenes)")(
       "seconds", po::value<double>()->required(), "duration, s")(
       "seed", po::value<std::uint64_t>()->default_value(1), "random seed")(
       "out", po::value<std::string>(),
@@ -232,6 +233,12 @@ int main(int argc, char** argv) {
     po::store(po::parse_command_line(argc, argv, opts), vm);
     if (vm.count("help") != 0U) {
       std::cout << opts << '\n';
+      return 0;
+    }
+    if (vm.count("list-scenes") != 0U) {  // before notify: --scene and --seconds not needed
+      for (const auto kind : lins::sim::all_scene_kinds()) {
+        std::cout << lins::sim::scene_kind_name(kind) << '\n';
+      }
       return 0;
     }
     po::notify(vm);

@@ -207,7 +207,7 @@ std::string make_meta_json(const SimOptions& o, const SimSummary& s) {
   j.begin_object("trajectory")
       .value("distance_m", s.distance_m)
       .value("max_speed_mps", s.max_speed_mps)
-      .value("rest_s", route_spec(o.scene).style.rest_s)
+      .value("rest_s", route_spec(o.scene, o.seed).style.rest_s)
       .value("loop_length_m", s.loop_length_m)
       .value("laps_planned", s.laps)
       .value("end_to_start_m", s.start_end_distance_m)

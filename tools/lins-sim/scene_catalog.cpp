@@ -1,11 +1,14 @@
 #include "tools/lins-sim/scene_catalog.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 
 #include "tools/lins-sim/random.hpp"
+#include "tools/lins-sim/scene_layouts.hpp"
 
 namespace lins::sim {
 namespace {
@@ -32,38 +35,67 @@ SiteParams site_params(SceneKind kind) {
       return {70.0, 2.0, 2.0, 60.0, 0.02, 1.0 * kDeg, 0.8 * kDeg};
     case SceneKind::kParking:
       return {20.0, 1.0, 0.0, 100.0, 0.005, 0.2 * kDeg, 0.2 * kDeg};
+    // The seeded classes' roads come from layout_road_field (road_amp, road_lambda unused).
+    case SceneKind::kYard:
+      return {110.0, 2.0, 0.0, 0.0, 0.01, 0.3 * kDeg, 0.3 * kDeg};
+    case SceneKind::kHillForest:
+      return {70.0, 2.0, 0.0, 0.0, 0.02, 1.0 * kDeg, 0.8 * kDeg};
+    case SceneKind::kTunnel:
+      return {100.0, 2.0, 0.0, 0.0, 0.008, 0.3 * kDeg, 0.3 * kDeg};
+    case SceneKind::kCarPark:
+      return {20.0, 1.0, 0.0, 0.0, 0.005, 0.2 * kDeg, 0.2 * kDeg};
+    case SceneKind::kRural:
+      return {100.0, 2.0, 0.0, 0.0, 0.012, 0.5 * kDeg, 0.5 * kDeg};
+    case SceneKind::kOffRoad:
+      return {60.0, 2.0, 0.0, 0.0, 0.015, 1.5 * kDeg, 1.2 * kDeg};
   }
   return {};
 }
 
+constexpr std::array<std::pair<SceneKind, const char*>, 11> kSceneNames{{
+    {SceneKind::kCity, "city"},
+    {SceneKind::kPort, "port"},
+    {SceneKind::kPark, "park"},
+    {SceneKind::kForest, "forest"},
+    {SceneKind::kParking, "parking"},
+    {SceneKind::kYard, "yard"},
+    {SceneKind::kHillForest, "hillforest"},
+    {SceneKind::kTunnel, "tunnel"},
+    {SceneKind::kCarPark, "carpark"},
+    {SceneKind::kRural, "rural"},
+    {SceneKind::kOffRoad, "offroad"},
+}};
+
+constexpr std::array<SceneKind, kSceneNames.size()> kAllKinds = [] {
+  std::array<SceneKind, kSceneNames.size()> out{};
+  for (std::size_t i = 0; i < kSceneNames.size(); ++i) out[i] = kSceneNames[i].first;
+  return out;
+}();
+
 }  // namespace
 
+std::span<const SceneKind> all_scene_kinds() noexcept {
+  return kAllKinds;
+}
+
 SceneKind parse_scene_kind(const std::string& name) {
-  if (name == "city") return SceneKind::kCity;
-  if (name == "port") return SceneKind::kPort;
-  if (name == "park") return SceneKind::kPark;
-  if (name == "forest") return SceneKind::kForest;
-  if (name == "parking") return SceneKind::kParking;
-  throw std::invalid_argument("unknown scene '" + name + "' (city|port|park|forest|parking)");
+  std::string valid;
+  for (const auto& [kind, text] : kSceneNames) {
+    if (name == text) return kind;
+    valid += (valid.empty() ? "" : "|") + std::string(text);
+  }
+  throw std::invalid_argument("unknown scene '" + name + "' (" + valid + ")");
 }
 
 std::string scene_kind_name(SceneKind kind) {
-  switch (kind) {
-    case SceneKind::kCity:
-      return "city";
-    case SceneKind::kPort:
-      return "port";
-    case SceneKind::kPark:
-      return "park";
-    case SceneKind::kForest:
-      return "forest";
-    case SceneKind::kParking:
-      return "parking";
+  for (const auto& [k, text] : kSceneNames) {
+    if (k == kind) return text;
   }
   return "?";
 }
 
-RouteSpec route_spec(SceneKind kind) {
+RouteSpec route_spec(SceneKind kind, std::uint64_t seed) {
+  if (is_layout_scene(kind)) return layout_route_spec(kind, seed);
   RouteSpec r;
   using V = Eigen::Vector2d;
   switch (kind) {
@@ -92,6 +124,8 @@ RouteSpec route_spec(SceneKind kind) {
       r.turn_radius = 6.0;
       r.style = {3.0, 3.0, 4.5, 3.0, 2.0, 1.2};
       break;
+    default:  // the seeded classes, above
+      break;
   }
   return r;
 }
@@ -116,6 +150,7 @@ double loop_length(const RouteSpec& spec) {
 }
 
 WaveField road_field(SceneKind kind, std::uint64_t seed) {
+  if (is_layout_scene(kind)) return layout_road_field(kind, seed);
   const SiteParams sp = site_params(kind);
   if (sp.road_amp <= 0.0) return {};
   SimRng rng(seed, RngStream::kScene);
@@ -130,6 +165,12 @@ VehicleBody vehicle_body(SceneKind kind, std::uint64_t seed) {
   b.bump_z = WaveField::random(rng, 3, sp.heave, 6.0, 15.0);
   b.bump_roll = WaveField::random(rng, 3, sp.roll, 5.0, 12.0);
   b.bump_pitch = WaveField::random(rng, 3, sp.pitch, 5.0, 12.0);
+  if (kind == SceneKind::kOffRoad) {  // shorter ruts than on roads, and 30..100 Hz vibration
+    b.bump_z = WaveField::random(rng, 4, sp.heave, 3.0, 8.0);
+    b.bump_roll = WaveField::random(rng, 4, sp.roll, 3.0, 8.0);
+    b.bump_pitch = WaveField::random(rng, 4, sp.pitch, 3.0, 8.0);
+    b.vibration = layout_vibration(kind, seed);
+  }
   return b;
 }
 
@@ -197,6 +238,24 @@ Scene build_scene(SceneKind kind, std::uint64_t seed, const PlanarPath& path,
       break;
     case SceneKind::kParking:
       build_parking(scene, seed, corridor);
+      break;
+    case SceneKind::kYard:
+      build_yard(scene, seed, corridor);
+      break;
+    case SceneKind::kHillForest:
+      build_hillforest(scene, seed, corridor, road);
+      break;
+    case SceneKind::kTunnel:
+      build_tunnel(scene, seed, corridor);
+      break;
+    case SceneKind::kCarPark:
+      build_carpark(scene, seed, corridor);
+      break;
+    case SceneKind::kRural:
+      build_rural(scene, seed, corridor);
+      break;
+    case SceneKind::kOffRoad:
+      build_offroad(scene, seed, corridor, road);
       break;
   }
   scene.build_index();

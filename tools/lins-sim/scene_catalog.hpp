@@ -1,10 +1,14 @@
-// The five test sites (mirroring the LINS paper's: city streets, an open port, a park, a forest
-// road and an indoor parking lot): each has a closed driving loop, a driving style, a road
-// elevation field, and a generator that places objects from the seed around the route.
+// The test sites: five mirroring the LINS paper's (city streets, an open port, a park, a forest
+// road and an indoor parking lot) with fixed routes, and six classes for the accuracy bench
+// (open yard, hilly forest, tunnel, multi-storey car park, rural road, off-road track) whose
+// route, road and objects all change with the seed (scene_layouts.hpp). Each has a closed
+// driving loop, a driving style, a road elevation field, and a generator that places objects
+// from the seed around the route.
 #pragma once
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -16,9 +20,24 @@
 
 namespace lins::sim {
 
-enum class SceneKind : std::uint8_t { kCity, kPort, kPark, kForest, kParking };
+enum class SceneKind : std::uint8_t {
+  kCity,
+  kPort,
+  kPark,
+  kForest,
+  kParking,
+  kYard,
+  kHillForest,
+  kTunnel,
+  kCarPark,
+  kRural,
+  kOffRoad,
+};
 
-/// Parses "city" | "port" | "park" | "forest" | "parking"; throws std::invalid_argument.
+/// Every scene kind, in the order above.
+[[nodiscard]] std::span<const SceneKind> all_scene_kinds() noexcept;
+/// Parses a scene name (scene_kind_name of one of all_scene_kinds()); throws
+/// std::invalid_argument naming the valid ones.
 [[nodiscard]] SceneKind parse_scene_kind(const std::string& name);
 [[nodiscard]] std::string scene_kind_name(SceneKind kind);
 
@@ -29,7 +48,8 @@ struct RouteSpec {
   DrivingStyle style;
 };
 
-[[nodiscard]] RouteSpec route_spec(SceneKind kind);
+/// The route (the seed only matters for the seeded classes, kYard onwards).
+[[nodiscard]] RouteSpec route_spec(SceneKind kind, std::uint64_t seed);
 
 /// Waypoints that start at rest on the first leg and drive `laps` full laps back to the start.
 [[nodiscard]] std::vector<Eigen::Vector2d> route_waypoints(const RouteSpec& spec, int laps);
@@ -67,5 +87,13 @@ void build_parking(Scene& scene, std::uint64_t seed, const RouteCorridor& corrid
 void build_port(Scene& scene, std::uint64_t seed, const RouteCorridor& corridor);
 void build_forest(Scene& scene, std::uint64_t seed, const RouteCorridor& corridor,
                   const WaveField& road);
+void build_yard(Scene& scene, std::uint64_t seed, const RouteCorridor& corridor);
+void build_tunnel(Scene& scene, std::uint64_t seed, const RouteCorridor& corridor);
+void build_carpark(Scene& scene, std::uint64_t seed, const RouteCorridor& corridor);
+void build_hillforest(Scene& scene, std::uint64_t seed, const RouteCorridor& corridor,
+                      const WaveField& road);
+void build_rural(Scene& scene, std::uint64_t seed, const RouteCorridor& corridor);
+void build_offroad(Scene& scene, std::uint64_t seed, const RouteCorridor& corridor,
+                   const WaveField& road);
 
 }  // namespace lins::sim

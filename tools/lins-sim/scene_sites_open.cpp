@@ -6,20 +6,9 @@
 
 #include "tools/lins-sim/random.hpp"
 #include "tools/lins-sim/scene_catalog.hpp"
+#include "tools/lins-sim/scene_parts.hpp"
 
 namespace lins::sim {
-namespace {
-
-bool clear_of_route(const RouteCorridor& c, double x, double y, double clearance) {
-  return c.distance(Eigen::Vector2d(x, y), clearance + 1.0) > clearance;
-}
-
-double smoothstep01(double x) noexcept {
-  x = std::clamp(x, 0.0, 1.0);
-  return x * x * (3.0 - 2.0 * x);
-}
-
-}  // namespace
 
 void build_port(Scene& scene, std::uint64_t seed, const RouteCorridor& corridor) {
   SimRng rng(seed, RngStream::kScene);

@@ -10,7 +10,7 @@ namespace lins::sim {
 SimWorld make_world(SceneKind kind, std::uint64_t seed, double seconds) {
   SimWorld w;
   w.kind = kind;
-  w.route = route_spec(kind);
+  w.route = route_spec(kind, seed);
   const double lap = loop_length(w.route);
   w.laps = std::max(1, static_cast<int>(std::ceil(seconds * w.route.style.cruise_max / lap)) + 1);
   w.road = std::make_unique<WaveField>(road_field(kind, seed));

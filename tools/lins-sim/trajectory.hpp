@@ -1,12 +1,15 @@
 // The ground-truth motion of the IMU body frame (x forward, y left, z up) in the map frame
 // (gravity-aligned, z up): the planar path driven with the speed profile, lifted onto the road
-// elevation, with roll and pitch following the road slope plus suspension bumps. Position,
+// elevation, with roll and pitch following the road slope plus suspension bumps (in space) and,
+// optionally, high-frequency body vibration (in time, e.g. 30..100 Hz off-road). Position,
 // velocity, acceleration, orientation and body angular rate are all evaluated in closed form, so
 // the IMU signals are the exact derivatives of the ground truth.
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
+#include <vector>
 
 #include "tools/lins-sim/planar_path.hpp"
 #include "tools/lins-sim/speed_profile.hpp"
@@ -16,11 +19,27 @@ namespace lins::sim {
 
 inline constexpr double kGravity = 9.80665;  ///< m/s^2, used for the specific force
 
+/// amplitude * sin(omega t + phase).
+struct Oscillation {
+  double amplitude = 0.0;
+  double omega = 0.0;  ///< rad/s
+  double phase = 0.0;  ///< rad
+};
+
+/// Body vibration as sums of sines in time: a map-frame position offset (m) per axis and an
+/// offset of the roll / pitch / yaw angles (rad). Empty = none.
+struct BodyVibration {
+  std::array<std::vector<Oscillation>, 3> linear;
+  std::array<std::vector<Oscillation>, 3> angular;
+  [[nodiscard]] bool empty() const noexcept;
+};
+
 struct VehicleBody {
   double imu_height = 1.0;  ///< IMU above the road surface, m
   WaveField bump_z;         ///< suspension heave, m
   WaveField bump_roll;      ///< rad
   WaveField bump_pitch;     ///< rad
+  BodyVibration vibration;  ///< engine / track vibration in time
 };
 
 struct TrajectoryState {
