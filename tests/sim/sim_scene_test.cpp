@@ -110,6 +110,29 @@ TEST_P(SimSceneGrid, GridWalkMatchesBruteForce) {
 INSTANTIATE_TEST_SUITE_P(AllScenes, SimSceneGrid,
                          ::testing::ValuesIn(all_scene_kinds().begin(), all_scene_kinds().end()));
 
+// The seeded classes let rays jump over blocks wholly below them: the same first hit as the
+// plain cell-by-cell walk, at the same distance to well under a micrometre.
+TEST_P(SimSceneGrid, BlockSkipFindsThePlainWalksHit) {
+  const SimWorld w = make_world(GetParam(), 4, 30.0);
+  Scene plain = *w.scene;
+  plain.set_block_skip(0);
+  plain.build_index();
+  SimRng rng(12, RngStream::kScene);
+  for (int i = 0; i < 20000; ++i) {
+    const Eigen::Vector3d o =
+        w.trajectory->at(rng.uniform(0.0, 30.0)).p + Eigen::Vector3d(0.3, -0.1, 0.8);
+    const double az = rng.uniform(0, 2 * M_PI);
+    const double el = rng.uniform(-0.27, 0.27);
+    const Eigen::Vector3d d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+    const RayHit a = w.scene->raycast(o, d, 100.0);
+    const RayHit b = plain.raycast(o, d, 100.0);
+    ASSERT_EQ(a.id, b.id) << "ray " << i;
+    if (a.hit()) {
+      ASSERT_NEAR(a.t, b.t, 1e-7) << "ray " << i;
+    }
+  }
+}
+
 TEST(SimScene, SameSeedSameSceneDifferentSeedDifferentScene) {
   const SimWorld a = make_world(SceneKind::kCity, 1, 10.0);
   const SimWorld b = make_world(SceneKind::kCity, 1, 10.0);

@@ -76,6 +76,60 @@ void Scene::build_index() {
   }
   mailbox_.assign(prims_.size(), 0);
   ray_id_ = 0;
+  if (block_cells_ <= 0) return;
+  block_nx_ = (grid_.nx + block_cells_ - 1) / block_cells_;
+  const int block_ny = (grid_.ny + block_cells_ - 1) / block_cells_;
+  block_top_.assign(static_cast<std::size_t>(block_nx_) * static_cast<std::size_t>(block_ny),
+                    -1e30F);
+  for (int iy = 0; iy < grid_.ny; ++iy) {
+    for (int ix = 0; ix < grid_.nx; ++ix) {
+      const std::size_t c = cell_index(ix, iy);
+      double top = cell_max_height_[c];
+      for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+        top = std::max(top, prims_[cell_items_[k]].zmax);
+      }
+      float& b = block_top_[static_cast<std::size_t>(iy / block_cells_) *
+                                static_cast<std::size_t>(block_nx_) +
+                            static_cast<std::size_t>(ix / block_cells_)];
+      b = std::max(b, std::nextafter(static_cast<float>(top), 1e30F));  // rounded up
+    }
+  }
+}
+
+// If the ray stays above everything in the block of cell (ix, iy) until it leaves the block,
+// moves the walk to the first cell beyond the block (false when that is past t_end).
+bool Scene::skip_block(int& ix, int& iy, double& t_cur, double& tmx, double& tmy,
+                       const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                       double t_end) const noexcept {
+  const int bx = ix / block_cells_;
+  const int by = iy / block_cells_;
+  const double top = block_top_[static_cast<std::size_t>(by) * static_cast<std::size_t>(block_nx_) +
+                                static_cast<std::size_t>(bx)];
+  if (o.z() + t_cur * d.z() <= top) return false;  // already at or below the block's top
+  const double inv = 1.0 / grid_.cell;
+  const double ex = grid_.x0 + (d.x() > 0 ? (bx + 1) * block_cells_ : bx * block_cells_) * grid_.cell;
+  const double ey = grid_.y0 + (d.y() > 0 ? (by + 1) * block_cells_ : by * block_cells_) * grid_.cell;
+  const double tx = std::abs(d.x()) > 1e-12 ? (ex - o.x()) / d.x() : kNoHit;
+  const double ty = std::abs(d.y()) > 1e-12 ? (ey - o.y()) / d.y() : kNoHit;
+  const double t_next = std::min(tx, ty);
+  if (t_next >= t_end) return false;
+  if (d.z() < 0.0 && o.z() + t_next * d.z() <= top) return false;  // dips below it inside
+  // Restart the walk in the neighbouring block at t_next.
+  const double px = (o.x() + t_next * d.x() - grid_.x0) * inv;
+  const double py = (o.y() + t_next * d.y() - grid_.y0) * inv;
+  if (tx <= ty) {
+    ix = d.x() > 0 ? (bx + 1) * block_cells_ : bx * block_cells_ - 1;
+    iy = static_cast<int>(std::floor(py));
+  } else {
+    iy = d.y() > 0 ? (by + 1) * block_cells_ : by * block_cells_ - 1;
+    ix = static_cast<int>(std::floor(px));
+  }
+  t_cur = t_next;
+  const double cx = grid_.x0 + (d.x() > 0 ? ix + 1 : ix) * grid_.cell;
+  const double cy = grid_.y0 + (d.y() > 0 ? iy + 1 : iy) * grid_.cell;
+  tmx = std::abs(d.x()) > 1e-12 ? std::max(t_cur, (cx - o.x()) / d.x()) : kNoHit;
+  tmy = std::abs(d.y()) > 1e-12 ? std::max(t_cur, (cy - o.y()) / d.y()) : kNoHit;
+  return true;
 }
 
 double Scene::ground_height(double x, double y) const noexcept {
@@ -155,7 +209,16 @@ RayHit Scene::raycast(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double
   double tmx = std::abs(d.x()) > 1e-12 ? ((d.x() > 0 ? ix + 1 - gx : gx - ix) * dtx) : kNoHit;
   double tmy = std::abs(d.y()) > 1e-12 ? ((d.y() > 0 ? iy + 1 - gy : gy - iy) * dty) : kNoHit;
   double t_cur = 0.0;
+  int block_x = -1;
+  int block_y = -1;
   while (true) {
+    if (block_cells_ > 0 && (ix / block_cells_ != block_x || iy / block_cells_ != block_y)) {
+      while (skip_block(ix, iy, t_cur, tmx, tmy, o, d, t_end)) {  // tried once per block
+        if (ix < 0 || iy < 0 || ix >= grid_.nx || iy >= grid_.ny) return best;
+      }
+      block_x = ix / block_cells_;
+      block_y = iy / block_cells_;
+    }
     const double t_exit = std::min({tmx, tmy, t_end});
     const double tg = ground_in_cell(ix, iy, o, d, t_cur, t_exit);
     if (tg < best.t) best = RayHit{tg, kGroundId, ground_material_};

@@ -43,6 +43,12 @@ class Scene {
   /// Adds a material, returns its index for primitives.
   std::uint16_t add_material(Material m);
   void add(const Primitive& p) { prims_.push_back(p); }
+  /// Lets rays jump over blocks of `cells` x `cells` grid cells that lie wholly below them
+  /// (one height bound per block: ground and primitive tops). Faster in open scenes; the first
+  /// hit is the same, its distance may differ in the last bits from the plain walk (the walk
+  /// restarts at the block edge), so the original five sites leave it off. Call before
+  /// build_index; 0 = off.
+  void set_block_skip(int cells) noexcept { block_cells_ = cells; }
   /// Builds the grid index; call once after adding everything.
   void build_index();
 
@@ -82,6 +88,12 @@ class Scene {
   std::vector<Material> materials_;
   std::vector<Primitive> prims_;
   double prims_zmax_ = 0.0;
+  [[nodiscard]] bool skip_block(int& ix, int& iy, double& t_cur, double& tmx, double& tmy,
+                                const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                                double t_end) const noexcept;
+  int block_cells_ = 0;
+  int block_nx_ = 0;
+  std::vector<float> block_top_;  ///< highest surface in each block, m
   std::vector<std::uint32_t> cell_start_;
   std::vector<std::uint32_t> cell_items_;
   mutable std::vector<std::uint32_t> mailbox_;  ///< last ray id that tested each primitive

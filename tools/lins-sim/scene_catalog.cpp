@@ -39,15 +39,15 @@ SiteParams site_params(SceneKind kind) {
     case SceneKind::kYard:
       return {110.0, 2.0, 0.0, 0.0, 0.01, 0.3 * kDeg, 0.3 * kDeg};
     case SceneKind::kHillForest:
-      return {70.0, 2.0, 0.0, 0.0, 0.02, 1.0 * kDeg, 0.8 * kDeg};
+      return {105.0, 2.0, 0.0, 0.0, 0.02, 1.0 * kDeg, 0.8 * kDeg};
     case SceneKind::kTunnel:
-      return {100.0, 2.0, 0.0, 0.0, 0.008, 0.3 * kDeg, 0.3 * kDeg};
+      return {105.0, 2.0, 0.0, 0.0, 0.008, 0.3 * kDeg, 0.3 * kDeg};
     case SceneKind::kCarPark:
       return {20.0, 1.0, 0.0, 0.0, 0.005, 0.2 * kDeg, 0.2 * kDeg};
     case SceneKind::kRural:
-      return {100.0, 2.0, 0.0, 0.0, 0.012, 0.5 * kDeg, 0.5 * kDeg};
+      return {105.0, 2.0, 0.0, 0.0, 0.012, 0.5 * kDeg, 0.5 * kDeg};
     case SceneKind::kOffRoad:
-      return {60.0, 2.0, 0.0, 0.0, 0.015, 1.5 * kDeg, 1.2 * kDeg};
+      return {105.0, 2.0, 0.0, 0.0, 0.015, 1.5 * kDeg, 1.2 * kDeg};
   }
   return {};
 }
@@ -166,9 +166,9 @@ VehicleBody vehicle_body(SceneKind kind, std::uint64_t seed) {
   b.bump_roll = WaveField::random(rng, 3, sp.roll, 5.0, 12.0);
   b.bump_pitch = WaveField::random(rng, 3, sp.pitch, 5.0, 12.0);
   if (kind == SceneKind::kOffRoad) {  // shorter ruts than on roads, and 30..100 Hz vibration
-    b.bump_z = WaveField::random(rng, 4, sp.heave, 3.0, 8.0);
-    b.bump_roll = WaveField::random(rng, 4, sp.roll, 3.0, 8.0);
-    b.bump_pitch = WaveField::random(rng, 4, sp.pitch, 3.0, 8.0);
+    b.bump_z = WaveField::random(rng, 3, sp.heave, 3.0, 8.0);
+    b.bump_roll = WaveField::random(rng, 3, sp.roll, 3.0, 8.0);
+    b.bump_pitch = WaveField::random(rng, 3, sp.pitch, 3.0, 8.0);
     b.vibration = layout_vibration(kind, seed);
   }
   return b;
@@ -258,6 +258,7 @@ Scene build_scene(SceneKind kind, std::uint64_t seed, const PlanarPath& path,
       build_offroad(scene, seed, corridor, road);
       break;
   }
+  if (is_layout_scene(kind)) scene.set_block_skip(4);
   scene.build_index();
   return scene;
 }

@@ -158,7 +158,7 @@ WaveField hill_field(SimRng& rng, const std::vector<Eigen::Vector2d>& loop, cons
 void add_oscillations(SimRng& rng, std::vector<Oscillation>& out, double rate_min,
                       double rate_max, int order) {
   // `order` 2: the amplitude is given for the second derivative (acceleration), 1: the first.
-  for (int i = 0; i < 3; ++i) {
+  for (int i = 0; i < 2; ++i) {
     const double omega = 2.0 * kPi * rng.uniform(30.0, 100.0);
     const double peak = rng.uniform(rate_min, rate_max);
     out.push_back({peak / std::pow(omega, order), omega, rng.uniform(0.0, 2.0 * kPi)});

@@ -112,7 +112,7 @@ void build_hillforest(Scene& scene, std::uint64_t seed, const RouteCorridor& cor
       scene.add(make_sphere(p.x(), p.y(), gz + height - 0.5 * crown, crown, leaves));
     }
   }
-  const int bushes = static_cast<int>(area / rng.uniform(35.0, 60.0));
+  const int bushes = static_cast<int>(area / rng.uniform(70.0, 110.0));
   for (int k = 0; k < bushes; ++k) add_lump(scene, rng, corridor, 0.4, 1.3, 3.0, brush);
   const int logs = static_cast<int>(area / 2500.0);
   for (int k = 0; k < logs; ++k) {  // fallen trunks
