@@ -49,14 +49,16 @@ TEST(SimClassMotion, StaysWithin15MpsAnd90DegPerSecond) {
   EXPECT_GT(offroad_yaw, 45.0 * kPi / 180.0);  // the off-road track has tight turns
 }
 
+// Every seed gives a drivable route (no leg too short for its turns) whose laps close (to
+// 10 um: over the 20 tight off-road turns of two laps the arc integration leaves up to 3 um).
 TEST(SimClassMotion, LapsCloseExactlyOnTheStart) {
   for (const SceneKind kind : kSeeded) {
-    for (const std::uint64_t seed : {1U, 2U, 3U, 4U}) {
+    for (std::uint64_t seed = 1; seed <= 100; ++seed) {
       const RouteSpec spec = route_spec(kind, seed);
       const PlanarPath path(route_waypoints(spec, 2), spec.turn_radius);
       const PlanarState a = path.at(0.0);
       const PlanarState b = path.at(path.length());
-      EXPECT_LT((a.p - b.p).norm(), 1e-6) << scene_kind_name(kind) << " seed " << seed;
+      EXPECT_LT((a.p - b.p).norm(), 1e-5) << scene_kind_name(kind) << " seed " << seed;
       EXPECT_NEAR(std::remainder(a.theta - b.theta, 2 * kPi), 0.0, 1e-9);
       EXPECT_NEAR(a.theta, 0.0, 1e-12);  // first heading along +x
     }

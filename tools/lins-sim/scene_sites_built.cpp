@@ -169,6 +169,15 @@ void build_carpark(Scene& scene, std::uint64_t seed, const RouteCorridor& corrid
   const double y1 = c.width + 8.5;
   const int top = c.levels() - 1;
   const double top_z = top * c.storey;
+  // Inside, the ground is the floor the route drives on; outside the walls (beyond a grid cell,
+  // so the bilinear ground inside stays flat) the street at z = 0, seen from the roof deck.
+  scene.set_ground(
+      [&](double x, double y) {
+        const double out = 1.25;
+        const bool inside = x > x0 - out && x < x1 + out && y > y0 - out && y < y1 + out;
+        return inside ? floor_at(x) : 0.0;
+      },
+      Material{12.F, 0.F});
   // Outer walls: full height, with a 1.1 m parapet round the open roof deck.
   const double xm = 0.5 * (x0 + x1);
   const double ym = 0.5 * (y0 + y1);
