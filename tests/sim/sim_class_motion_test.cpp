@@ -20,9 +20,9 @@ namespace lins::sim {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr std::array<SceneKind, 6> kSeeded{SceneKind::kYard,    SceneKind::kHillForest,
-                                           SceneKind::kTunnel,  SceneKind::kCarPark,
-                                           SceneKind::kRural,   SceneKind::kOffRoad};
+constexpr std::array<SceneKind, 6> kSeeded{SceneKind::kYard,   SceneKind::kHillForest,
+                                           SceneKind::kTunnel, SceneKind::kCarPark,
+                                           SceneKind::kRural,  SceneKind::kOffRoad};
 
 TEST(SimClassMotion, StaysWithin15MpsAnd90DegPerSecond) {
   double offroad_yaw = 0.0;

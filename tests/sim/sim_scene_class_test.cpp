@@ -33,7 +33,8 @@ class SimSceneClass : public ::testing::TestWithParam<SceneKind> {};
 
 TEST_P(SimSceneClass, EverySeedBuildsADifferentPlausibleScene) {
   std::vector<SimWorld> worlds;
-  for (const std::uint64_t seed : {1U, 2U, 3U}) worlds.push_back(make_world(GetParam(), seed, 60.0));
+  for (const std::uint64_t seed : {1U, 2U, 3U})
+    worlds.push_back(make_world(GetParam(), seed, 60.0));
   for (const SimWorld& w : worlds) {
     EXPECT_GT(w.scene->primitive_count(), 50U);
     EXPECT_LT(w.scene->primitive_count(), 60000U);
@@ -82,8 +83,7 @@ TEST_P(SimSceneClass, RouteStaysClearOfObjects) {
         if (p.zmax < road + 0.15 || p.zmin > road + 2.0) continue;
         if (test::horizontal_distance(p, s.p) < 1.2 && violations++ < 3) {
           ADD_FAILURE() << scene_kind_name(GetParam()) << " seed " << seed << ": object at ("
-                        << p.cx << ", " << p.cy << ") by the route at (" << s.p.transpose()
-                        << ")";
+                        << p.cx << ", " << p.cy << ") by the route at (" << s.p.transpose() << ")";
         }
       }
     }

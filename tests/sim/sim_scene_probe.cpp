@@ -24,9 +24,11 @@ std::vector<ProbeReturn> probe_ring(const Scene& scene, const Eigen::Vector3d& o
       if (h.id == kGroundId) {
         const double e1 = 0.05;
         const double gx = (scene.ground_height(r.point.x() + e1, r.point.y()) -
-                           scene.ground_height(r.point.x() - e1, r.point.y())) / (2 * e1);
+                           scene.ground_height(r.point.x() - e1, r.point.y())) /
+                          (2 * e1);
         const double gy = (scene.ground_height(r.point.x(), r.point.y() + e1) -
-                           scene.ground_height(r.point.x(), r.point.y() - e1)) / (2 * e1);
+                           scene.ground_height(r.point.x(), r.point.y() - e1)) /
+                          (2 * e1);
         r.normal = Eigen::Vector3d(-gx, -gy, 1.0).normalized();
       } else if (h.id == kCeilingId) {
         r.normal = -Eigen::Vector3d::UnitZ();

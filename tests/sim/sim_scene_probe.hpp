@@ -19,7 +19,8 @@ struct ProbeReturn {
 };
 
 /// 16 beams from -15 to +15 deg every 2 deg, every 1 deg of azimuth, out to 100 m.
-[[nodiscard]] std::vector<ProbeReturn> probe_ring(const Scene& scene, const Eigen::Vector3d& origin);
+[[nodiscard]] std::vector<ProbeReturn> probe_ring(const Scene& scene,
+                                                  const Eigen::Vector3d& origin);
 
 /// Unit outward normal of primitive `p` at a point on its surface.
 [[nodiscard]] Eigen::Vector3d surface_normal(const Primitive& p, const Eigen::Vector3d& x);

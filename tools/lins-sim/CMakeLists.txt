@@ -14,6 +14,7 @@ add_library(lins_sim STATIC
   scene_parts.cpp
   scene_layouts.cpp
   scene_sites_built.cpp
+  scene_sites_carpark.cpp
   scene_sites_terrain.cpp
   sim_world.cpp
   imu_model.cpp

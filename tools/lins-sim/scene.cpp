@@ -107,8 +107,10 @@ bool Scene::skip_block(int& ix, int& iy, double& t_cur, double& tmx, double& tmy
                                 static_cast<std::size_t>(bx)];
   if (o.z() + t_cur * d.z() <= top) return false;  // already at or below the block's top
   const double inv = 1.0 / grid_.cell;
-  const double ex = grid_.x0 + (d.x() > 0 ? (bx + 1) * block_cells_ : bx * block_cells_) * grid_.cell;
-  const double ey = grid_.y0 + (d.y() > 0 ? (by + 1) * block_cells_ : by * block_cells_) * grid_.cell;
+  const double ex =
+      grid_.x0 + (d.x() > 0 ? (bx + 1) * block_cells_ : bx * block_cells_) * grid_.cell;
+  const double ey =
+      grid_.y0 + (d.y() > 0 ? (by + 1) * block_cells_ : by * block_cells_) * grid_.cell;
   const double tx = std::abs(d.x()) > 1e-12 ? (ex - o.x()) / d.x() : kNoHit;
   const double ty = std::abs(d.y()) > 1e-12 ? (ey - o.y()) / d.y() : kNoHit;
   const double t_next = std::min(tx, ty);

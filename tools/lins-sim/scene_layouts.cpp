@@ -80,8 +80,9 @@ std::vector<Eigen::Vector2d> normalise_loop(std::vector<Eigen::Vector2d> v) {
 }
 
 std::vector<Eigen::Vector2d> star_polygon(SimRng& rng, const LoopShape& s) {
-  const int n = s.vertices_min + static_cast<int>(rng.below(
-                                     static_cast<std::uint64_t>(s.vertices_max - s.vertices_min + 1)));
+  const int n =
+      s.vertices_min +
+      static_cast<int>(rng.below(static_cast<std::uint64_t>(s.vertices_max - s.vertices_min + 1)));
   const double mirror = rng.uniform() < 0.5 ? 1.0 : -1.0;  // counter-clockwise or clockwise
   std::vector<Eigen::Vector2d> v;
   for (int i = 0; i < n; ++i) {
@@ -149,14 +150,13 @@ WaveField hill_field(SimRng& rng, const std::vector<Eigen::Vector2d>& loop, cons
   main.phase = -main.k.dot(q);  // cos(k.q + phase) = 1: the steepest point of the wave at q
   waves.push_back(main);
   waves.push_back(wave_with_slope(rng, h.medium_slope, h.medium_min, h.medium_max));
-  const WaveField bumps =
-      WaveField::random(rng, h.bumps, h.bump_amplitude, h.bump_min, h.bump_max);
+  const WaveField bumps = WaveField::random(rng, h.bumps, h.bump_amplitude, h.bump_min, h.bump_max);
   for (const Wave& w : bumps.waves()) waves.push_back(w);
   return WaveField(std::move(waves));
 }
 
-void add_oscillations(SimRng& rng, std::vector<Oscillation>& out, double rate_min,
-                      double rate_max, int order) {
+void add_oscillations(SimRng& rng, std::vector<Oscillation>& out, double rate_min, double rate_max,
+                      int order) {
   // `order` 2: the amplitude is given for the second derivative (acceleration), 1: the first.
   for (int i = 0; i < 2; ++i) {
     const double omega = 2.0 * kPi * rng.uniform(30.0, 100.0);
@@ -219,8 +219,8 @@ CarparkLayout carpark_layout(std::uint64_t seed) {
   c.length = x;
   c.turn_radius = rng.uniform(4.5, 5.5);
   // Two bay rows between the lanes, and room for both turns at the ends of the short legs.
-  c.width = std::max(rng.uniform(15.5, 19.0),
-                     2.0 * turn_setback(0.5 * kPi, c.turn_radius, kRamp) + 2.0);
+  c.width =
+      std::max(rng.uniform(15.5, 19.0), 2.0 * turn_setback(0.5 * kPi, c.turn_radius, kRamp) + 2.0);
   c.start_fraction = 12.0 / c.length;
   return c;
 }
@@ -234,9 +234,8 @@ WaveField CarparkLayout::floor_field() const {
 }
 
 bool CarparkLayout::on_level(double x, double margin) const noexcept {
-  return std::none_of(ramp_starts.begin(), ramp_starts.end(), [&](double r) {
-    return x > r - margin && x < r + ramp_length + margin;
-  });
+  return std::none_of(ramp_starts.begin(), ramp_starts.end(),
+                      [&](double r) { return x > r - margin && x < r + ramp_length + margin; });
 }
 
 bool is_layout_scene(SceneKind kind) noexcept {

@@ -25,9 +25,9 @@ struct LoopShape {
   int vertices_max = 8;
   double radius_min = 60.0;  ///< m from the centre
   double radius_max = 120.0;
-  double max_turn = 1.9;          ///< rad, largest turn at a vertex
-  double min_straight = 10.0;     ///< m of straight road between two turns
-  double min_separation = 30.0;   ///< m between legs that do not share a vertex
+  double max_turn = 1.9;         ///< rad, largest turn at a vertex
+  double min_straight = 10.0;    ///< m of straight road between two turns
+  double min_separation = 30.0;  ///< m between legs that do not share a vertex
 };
 
 /// Loop vertices with the first leg along +x from the origin, valid for `turn_radius` and the
@@ -55,12 +55,12 @@ struct TunnelLayout {
 /// climbs every ramp and whose leg along y = width comes back down. Decks (ceiling slabs) are
 /// scene geometry above each level but the top one, which is an open roof deck.
 struct CarparkLayout {
-  double storey = 0.0;      ///< m between level floors
-  double clearance = 0.0;   ///< m, floor to the deck's underside
-  double ramp_length = 0.0; ///< m along x
+  double storey = 0.0;              ///< m between level floors
+  double clearance = 0.0;           ///< m, floor to the deck's underside
+  double ramp_length = 0.0;         ///< m along x
   std::vector<double> ramp_starts;  ///< m, x where each ramp begins
-  double length = 0.0;      ///< m, the first leg (0,0) -> (length, 0)
-  double width = 0.0;       ///< m between the two lanes
+  double length = 0.0;              ///< m, the first leg (0,0) -> (length, 0)
+  double width = 0.0;               ///< m between the two lanes
   double turn_radius = 0.0;
   double start_fraction = 0.1;
   [[nodiscard]] int levels() const noexcept { return static_cast<int>(ramp_starts.size()) + 1; }

@@ -1,10 +1,9 @@
-// Built seeded sites: an open yard (long straights far from sparse containers and cranes), a
-// tunnel (smooth walls along the route's axis) and a split-level multi-storey car park.
+// Built seeded sites: an open yard (long straights far from sparse containers and cranes) and a
+// tunnel (smooth walls along the route's axis). The car park is in scene_sites_carpark.cpp.
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
-#include <optional>
 
 #include "tools/lins-sim/scene_catalog.hpp"
 #include "tools/lins-sim/scene_layouts.hpp"
@@ -34,16 +33,16 @@ void add_container_block(Scene& scene, SimRng& rng, const RouteCorridor& corrido
       if (!clear_of_route(corridor, q.x(), q.y(), clearance + 0.5 * kLen)) continue;
       const double gz = scene.ground_height(q.x(), q.y());
       for (int t = 0; t < tiers; ++t) {
-        scene.add(make_box(q.x(), q.y(), 0.5 * kLen, 0.5 * kWid, gz + t * kHgt,
-                           gz + (t + 1) * kHgt, yaw, steel[rng.below(3)]));
+        scene.add(make_box(q.x(), q.y(), 0.5 * kLen, 0.5 * kWid, gz + t * kHgt, gz + (t + 1) * kHgt,
+                           yaw, steel[rng.below(3)]));
       }
     }
   }
 }
 
 // A rail-mounted gantry crane: four legs and two girders 25..30 m up.
-void add_gantry_crane(Scene& scene, SimRng& rng, const RouteCorridor& corridor,
-                      std::uint16_t metal, double clearance) {
+void add_gantry_crane(Scene& scene, SimRng& rng, const RouteCorridor& corridor, std::uint16_t metal,
+                      double clearance) {
   const Eigen::Vector2d p = random_point(rng, scene.grid());
   const double span = rng.uniform(20.0, 30.0);
   const double base = rng.uniform(12.0, 16.0);
@@ -88,16 +87,14 @@ void build_yard(Scene& scene, std::uint64_t seed, const RouteCorridor& corridor)
   }
 }
 
-void build_tunnel(Scene& scene, std::uint64_t seed, const RouteCorridor& corridor) {
-  const TunnelLayout t = tunnel_layout(seed);
-  SimRng rng = layout_rng(SceneKind::kTunnel, seed, LayoutPart::kObjects);
+namespace {
+
+// The tube: smooth side walls, walkways and a flat roof (every surface parallel to the axis),
+// and portal head walls round both openings. Returns the half-width of its footprint.
+double add_tunnel_tube(Scene& scene, SimRng& rng, const TunnelLayout& t) {
   const std::uint16_t wall = scene.add_material({40.F, 0.F});
   const std::uint16_t roof = scene.add_material({30.F, 0.F});
   const std::uint16_t kerb = scene.add_material({50.F, 0.F});
-  const std::uint16_t facade = scene.add_material({35.F, 0.F});
-  const std::uint16_t bark = scene.add_material({25.F, 0.F});
-  const std::uint16_t leaves = scene.add_material({18.F, 0.55F});
-  const std::uint16_t metal = scene.add_material({70.F, 0.F});
   double road_max = -1e9;
   for (double x = t.entry_x; x <= t.exit_x; x += 2.0) {
     road_max = std::max(road_max, scene.ground_height(x, 0.0));
@@ -107,28 +104,39 @@ void build_tunnel(Scene& scene, std::uint64_t seed, const RouteCorridor& corrido
   const double cx = 0.5 * (t.entry_x + t.exit_x);
   const double half_len = 0.5 * (t.exit_x - t.entry_x);
   const double outer = t.half_width + kWall;
-  // Smooth side walls, walkways and the roof: every surface is parallel to the axis.
   for (const double side : {-1.0, 1.0}) {
     scene.add(make_box(cx, side * (t.half_width + 0.5 * kWall), half_len, 0.5 * kWall, -2.0,
                        roof_z + 1.0, 0.0, wall));
-    scene.add(make_box(cx, side * (t.half_width - 0.5), half_len, 0.5, -2.0, road_max + 0.25, 0.0,
-                       kerb));
+    scene.add(
+        make_box(cx, side * (t.half_width - 0.5), half_len, 0.5, -2.0, road_max + 0.25, 0.0, kerb));
   }
   scene.add(make_box(cx, 0.0, half_len, outer, roof_z, roof_z + 1.0, 0.0, roof));
-  // Portal head walls around both openings.
   const double head_half = rng.uniform(10.0, 20.0);
   const double head_top = roof_z + rng.uniform(3.0, 6.0);
   for (const double x : {t.entry_x - 0.5, t.exit_x + 0.5}) {
     for (const double side : {-1.0, 1.0}) {
-      scene.add(make_box(x, side * (outer + 0.5 * head_half), 0.5, 0.5 * head_half, -2.0,
-                         head_top, 0.0, wall));
+      scene.add(make_box(x, side * (outer + 0.5 * head_half), 0.5, 0.5 * head_half, -2.0, head_top,
+                         0.0, wall));
     }
     scene.add(make_box(x, 0.0, 0.5, outer, roof_z, head_top, 0.0, wall));
   }
+  return outer + head_half;
+}
+
+}  // namespace
+
+void build_tunnel(Scene& scene, std::uint64_t seed, const RouteCorridor& corridor) {
+  const TunnelLayout t = tunnel_layout(seed);
+  SimRng rng = layout_rng(SceneKind::kTunnel, seed, LayoutPart::kObjects);
+  const double tube_half = add_tunnel_tube(scene, rng, t);
+  const std::uint16_t facade = scene.add_material({35.F, 0.F});
+  const std::uint16_t bark = scene.add_material({25.F, 0.F});
+  const std::uint16_t leaves = scene.add_material({18.F, 0.55F});
+  const std::uint16_t metal = scene.add_material({70.F, 0.F});
   // Open country on the rest of the loop: buildings, trees and poles, none over the tunnel.
   auto off_tunnel = [&](const Eigen::Vector2d& p, double r) {
     return p.x() < t.entry_x - 2.0 - r || p.x() > t.exit_x + 2.0 + r ||
-           std::abs(p.y()) > outer + head_half + 2.0 + r;
+           std::abs(p.y()) > tube_half + 2.0 + r;
   };
   for (int k = 0; k < 40; ++k) {
     const Eigen::Vector2d p = random_point(rng, scene.grid());
@@ -150,100 +158,6 @@ void build_tunnel(Scene& scene, std::uint64_t seed, const RouteCorridor& corrido
     const Eigen::Vector2d p = random_point(rng, scene.grid());
     if (!off_tunnel(p, 0.2) || !clear_of_route(corridor, p.x(), p.y(), 3.5)) continue;
     add_pole(scene, p.x(), p.y(), rng.uniform(5.0, 8.0), metal);
-  }
-}
-
-void build_carpark(Scene& scene, std::uint64_t seed, const RouteCorridor& corridor) {
-  const CarparkLayout c = carpark_layout(seed);
-  const WaveField floor = c.floor_field();
-  SimRng rng = layout_rng(SceneKind::kCarPark, seed, LayoutPart::kObjects);
-  const std::uint16_t concrete = scene.add_material({50.F, 0.F});
-  const std::uint16_t deck = scene.add_material({35.F, 0.F});
-  const std::uint16_t paint = scene.add_material({60.F, 0.F});
-  const std::uint16_t glass = scene.add_material({8.F, 0.F});
-  const std::uint16_t metal = scene.add_material({70.F, 0.F});
-  auto floor_at = [&](double x) { return floor.value(Eigen::Vector2d(x, 0.0)); };
-  const double x0 = -9.0;
-  const double x1 = c.length + 9.0;
-  const double y0 = -8.5;
-  const double y1 = c.width + 8.5;
-  const int top = c.levels() - 1;
-  const double top_z = top * c.storey;
-  // Inside, the ground is the floor the route drives on; outside the walls (beyond a grid cell,
-  // so the bilinear ground inside stays flat) the street at z = 0, seen from the roof deck.
-  scene.set_ground(
-      [&](double x, double y) {
-        const double out = 1.25;
-        const bool inside = x > x0 - out && x < x1 + out && y > y0 - out && y < y1 + out;
-        return inside ? floor_at(x) : 0.0;
-      },
-      Material{12.F, 0.F});
-  // Outer walls: full height, with a 1.1 m parapet round the open roof deck.
-  const double xm = 0.5 * (x0 + x1);
-  const double ym = 0.5 * (y0 + y1);
-  for (const double y : {y0, y1}) {
-    scene.add(make_box(xm, y, 0.5 * (x1 - x0), 0.2, -1.0, top_z + 1.1, 0.0, concrete));
-  }
-  for (const double x : {x0, x1}) {
-    scene.add(make_box(x, ym, 0.2, 0.5 * (y1 - y0), -1.0, top_z + 1.1, 0.0, concrete));
-  }
-  // Decks over every level but the top one, and stepped decks over the ramps (2 m steps).
-  constexpr double kSlab = 0.3;
-  constexpr double kStep = 2.0;
-  double level_start = x0;
-  for (int i = 0; i < top; ++i) {
-    const double r = c.ramp_starts[static_cast<std::size_t>(i)];
-    const double z = i * c.storey + c.clearance;
-    scene.add(make_box(0.5 * (level_start + r), ym, 0.5 * (r - level_start), 0.5 * (y1 - y0), z,
-                       z + kSlab, 0.0, deck));
-    level_start = r + c.ramp_length;
-  }
-  auto ceiling_at = [&](double x) -> std::optional<double> {
-    for (std::size_t j = 0; j < c.ramp_starts.size(); ++j) {
-      const double r = c.ramp_starts[j];
-      if (x >= r && x < r + c.ramp_length) {
-        const double step_end = r + kStep * (std::floor((x - r) / kStep) + 1.0);
-        return floor_at(std::min(step_end, r + c.ramp_length)) + c.clearance;
-      }
-    }
-    if (x >= c.ramp_starts.back() + c.ramp_length) return std::nullopt;  // roof deck
-    return floor_at(x) + c.clearance;
-  };
-  for (const double r : c.ramp_starts) {
-    for (double x = r; x < r + c.ramp_length - 1e-9; x += kStep) {
-      const double x_end = std::min(x + kStep, r + c.ramp_length);
-      const double z = *ceiling_at(x);
-      scene.add(make_box(0.5 * (x + x_end), ym, 0.5 * (x_end - x), 0.5 * (y1 - y0), z, z + kSlab,
-                         0.0, deck));
-    }
-  }
-  // Pillars in three rows (beside each lane and between the inner bays) every 7.8 m (three
-  // bays), beams under the decks along them; cars in the bays on the flat levels.
-  constexpr double kPitch = 7.8;
-  const double px0 = x0 + rng.uniform(3.0, 6.0);
-  const std::array<double, 3> pillar_rows{-3.1, 0.5 * c.width, c.width + 3.1};
-  const std::array<double, 4> bay_rows{-5.4, 5.2, c.width - 5.2, c.width + 5.4};
-  for (double px = px0; px < x1 - 2.0; px += kPitch) {
-    const std::optional<double> ceiling = ceiling_at(px);
-    if (ceiling) {
-      for (const double py : pillar_rows) {
-        if (!clear_of_route(corridor, px, py, 1.8)) continue;
-        scene.add(make_box(px, py, 0.3, 0.3, floor_at(px) - 0.1, *ceiling, 0.0, concrete));
-      }
-      if (c.on_level(px, 0.5)) {
-        scene.add(make_box(px, ym, 0.2, 0.5 * (y1 - y0), *ceiling - 0.35, *ceiling, 0.0, concrete));
-      }
-    } else if (clear_of_route(corridor, px, 0.5 * c.width, 1.8)) {  // lamp posts on the roof
-      add_pole(scene, px, 0.5 * c.width, 4.5, metal);
-    }
-    if (!c.on_level(px, 0.5) || !c.on_level(px + kPitch, 0.5)) continue;
-    for (int bay = 0; bay < 3; ++bay) {
-      const double bx = px + 1.3 + 2.6 * bay;
-      for (const double by : bay_rows) {
-        if (rng.uniform() < 0.35 || !clear_of_route(corridor, bx, by, 3.0)) continue;
-        add_car(scene, bx, by, 0.5 * kPi + rng.uniform(-0.04, 0.04), paint, glass, rng);
-      }
-    }
   }
 }
 

@@ -64,8 +64,7 @@ void add_fence(Scene& scene, const RouteCorridor& corridor, const Eigen::Vector2
 }
 
 // A crop field: rows of 6 m long, 0.5 m wide, partly transparent segments.
-void add_crop_field(Scene& scene, SimRng& rng, const RouteCorridor& corridor,
-                    std::uint16_t crop) {
+void add_crop_field(Scene& scene, SimRng& rng, const RouteCorridor& corridor, std::uint16_t crop) {
   const Eigen::Vector2d c = random_point(rng, scene.grid());
   const double half_l = rng.uniform(20.0, 55.0);
   const double half_w = rng.uniform(15.0, 40.0);
@@ -80,6 +79,43 @@ void add_crop_field(Scene& scene, SimRng& rng, const RouteCorridor& corridor,
       if (!clear_of_route(corridor, p.x(), p.y(), 10.0)) continue;
       const double gz = scene.ground_height(p.x(), p.y());
       scene.add(make_box(p.x(), p.y(), 3.0, 0.25, gz - 0.6, gz + height, yaw, crop));
+    }
+  }
+}
+
+// Fences (and hedgerow trees behind some) along the straight parts of the loop's legs, on
+// either side; they stop where the turns begin (turn_setback + 10 m from each vertex).
+void add_roadside_fences(Scene& scene, SimRng& rng, const RouteCorridor& corridor,
+                         const RouteSpec& spec, std::uint16_t wood, std::uint16_t bark,
+                         std::uint16_t leaves) {
+  const std::size_t n = spec.loop.size();
+  std::vector<double> setback(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d in = spec.loop[i] - spec.loop[(i + n - 1) % n];
+    const Eigen::Vector2d out = spec.loop[(i + 1) % n] - spec.loop[i];
+    const double turn =
+        std::remainder(std::atan2(out.y(), out.x()) - std::atan2(in.y(), in.x()), 2.0 * kPi);
+    setback[i] = turn_setback(turn, spec.turn_radius, 0.3) + 10.0;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d a = spec.loop[i];
+    const Eigen::Vector2d b = spec.loop[(i + 1) % n];
+    const Eigen::Vector2d dir = (b - a).normalized();
+    const double len = (b - a).norm() - setback[i] - setback[(i + 1) % n];
+    if (len < 10.0) continue;
+    const Eigen::Vector2d fa = a + setback[i] * dir;
+    for (const double side : {-1.0, 1.0}) {
+      if (rng.uniform() < 0.4) continue;
+      const double offset = side * rng.uniform(5.0, 9.0);
+      add_fence(scene, corridor, fa, fa + len * dir, offset, wood);
+      if (rng.uniform() < 0.5) continue;
+      const Eigen::Vector2d nrm(-dir.y(), dir.x());
+      for (double s = rng.uniform(0.0, 20.0); s < len; s += rng.uniform(15.0, 40.0)) {
+        const Eigen::Vector2d p = fa + s * dir + (offset + side * 2.5) * nrm;
+        if (!clear_of_route(corridor, p.x(), p.y(), 6.0)) continue;
+        add_tree(scene, p.x(), p.y(), rng.uniform(3.0, 7.0), rng.uniform(2.0, 4.0), bark, leaves,
+                 rng.uniform(0.2, 0.5));
+      }
     }
   }
 }
@@ -133,37 +169,7 @@ void build_rural(Scene& scene, std::uint64_t seed, const RouteCorridor& corridor
   const std::uint16_t crop = scene.add_material({22.F, 0.5F});
   const std::uint16_t hay = scene.add_material({45.F, 0.F});
   const std::uint16_t barn = scene.add_material({35.F, 0.F});
-  // Fences (and hedgerow trees) along the straight parts of the legs, on either side.
-  const std::size_t n = spec.loop.size();
-  std::vector<double> setback(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector2d in = spec.loop[i] - spec.loop[(i + n - 1) % n];
-    const Eigen::Vector2d out = spec.loop[(i + 1) % n] - spec.loop[i];
-    const double turn =
-        std::remainder(std::atan2(out.y(), out.x()) - std::atan2(in.y(), in.x()), 2.0 * kPi);
-    setback[i] = turn_setback(turn, spec.turn_radius, 0.3) + 10.0;
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector2d a = spec.loop[i];
-    const Eigen::Vector2d b = spec.loop[(i + 1) % n];
-    const Eigen::Vector2d dir = (b - a).normalized();
-    const double len = (b - a).norm() - setback[i] - setback[(i + 1) % n];
-    if (len < 10.0) continue;
-    const Eigen::Vector2d fa = a + setback[i] * dir;
-    for (const double side : {-1.0, 1.0}) {
-      if (rng.uniform() < 0.4) continue;
-      const double offset = side * rng.uniform(5.0, 9.0);
-      add_fence(scene, corridor, fa, fa + len * dir, offset, wood);
-      if (rng.uniform() < 0.5) continue;
-      const Eigen::Vector2d nrm(-dir.y(), dir.x());
-      for (double s = rng.uniform(0.0, 20.0); s < len; s += rng.uniform(15.0, 40.0)) {
-        const Eigen::Vector2d p = fa + s * dir + (offset + side * 2.5) * nrm;
-        if (!clear_of_route(corridor, p.x(), p.y(), 6.0)) continue;
-        add_tree(scene, p.x(), p.y(), rng.uniform(3.0, 7.0), rng.uniform(2.0, 4.0), bark, leaves,
-                 rng.uniform(0.2, 0.5));
-      }
-    }
-  }
+  add_roadside_fences(scene, rng, corridor, spec, wood, bark, leaves);
   const GridSpec& g = scene.grid();
   const int trees = 60 + static_cast<int>(rng.below(60));
   for (int k = 0; k < trees; ++k) {

@@ -19,8 +19,8 @@ Eigen::Vector3d oscillate(const std::vector<Oscillation>& terms, double t) noexc
 
 // Adds the vibration at time t to position / velocity / acceleration and to the Euler angles
 // and their rates (exact derivatives, so the IMU still measures the ground truth).
-void add_vibration(const BodyVibration& vib, double t, TrajectoryState& out,
-                   Eigen::Vector3d& euler, Eigen::Vector3d& euler_rate) noexcept {
+void add_vibration(const BodyVibration& vib, double t, TrajectoryState& out, Eigen::Vector3d& euler,
+                   Eigen::Vector3d& euler_rate) noexcept {
   for (int axis = 0; axis < 3; ++axis) {
     const auto i = static_cast<std::size_t>(axis);
     const Eigen::Vector3d lin = oscillate(vib.linear[i], t);

@@ -60,7 +60,8 @@ FieldValue WaveField::eval(const Eigen::Vector2d& p) const noexcept {
     const StepShape sh = step_shape((st.normal.dot(p) - st.offset) / st.width);
     out.value += st.height * sh.s;
     out.gradient += (st.height * sh.ds / st.width) * st.normal;
-    out.hessian += (st.height * sh.dds / (st.width * st.width)) * (st.normal * st.normal.transpose());
+    out.hessian +=
+        (st.height * sh.dds / (st.width * st.width)) * (st.normal * st.normal.transpose());
   }
   return out;
 }
