@@ -94,7 +94,8 @@ TEST_P(SimSceneClass, RouteStaysClearOfObjects) {
 INSTANTIATE_TEST_SUITE_P(SeededClasses, SimSceneClass,
                          ::testing::Values(SceneKind::kYard, SceneKind::kHillForest,
                                            SceneKind::kTunnel, SceneKind::kCarPark,
-                                           SceneKind::kRural, SceneKind::kOffRoad));
+                                           SceneKind::kRural, SceneKind::kOffRoad),
+                         test::scene_param_name);
 
 // On the middle of every long straight, the returns within 30 m are (nearly) all pavement,
 // while structure exists farther out.

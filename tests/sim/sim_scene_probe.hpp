@@ -3,10 +3,14 @@
 // and how much the motion changes between nearby samples.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "tools/lins-sim/scene.hpp"
+#include "tools/lins-sim/scene_catalog.hpp"
 #include "tools/lins-sim/trajectory.hpp"
 
 namespace lins::sim::test {
@@ -27,6 +31,11 @@ struct ProbeReturn {
 
 /// Horizontal distance from (x, y) to the primitive's footprint (0 inside).
 [[nodiscard]] double horizontal_distance(const Primitive& p, const Eigen::Vector2d& x);
+
+/// Names parameterised tests after the scene ("AllScenes/SimSceneGrid.X/offroad").
+inline std::string scene_param_name(const ::testing::TestParamInfo<SceneKind>& info) {
+  return scene_kind_name(info.param);
+}
 
 /// Largest change of acceleration (m/s^2) and body rate (rad/s) between samples dt apart over
 /// [0, seconds).

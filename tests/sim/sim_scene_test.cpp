@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "tests/sim/sim_scene_probe.hpp"
 #include "tools/lins-sim/random.hpp"
 #include "tools/lins-sim/scene.hpp"
 #include "tools/lins-sim/sim_world.hpp"
@@ -108,7 +109,8 @@ TEST_P(SimSceneGrid, GridWalkMatchesBruteForce) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllScenes, SimSceneGrid,
-                         ::testing::ValuesIn(all_scene_kinds().begin(), all_scene_kinds().end()));
+                         ::testing::ValuesIn(all_scene_kinds().begin(), all_scene_kinds().end()),
+                         test::scene_param_name);
 
 // The seeded classes let rays jump over blocks wholly below them: the same first hit as the
 // plain cell-by-cell walk, at the same distance to well under a micrometre.

@@ -43,7 +43,8 @@ TEST_P(SimTrajectoryAnyScene, DerivativesMatchFiniteDifferences) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllScenes, SimTrajectoryAnyScene,
-                         ::testing::ValuesIn(all_scene_kinds().begin(), all_scene_kinds().end()));
+                         ::testing::ValuesIn(all_scene_kinds().begin(), all_scene_kinds().end()),
+                         test::scene_param_name);
 
 // C2: acceleration and angular rate change by at most jerk * dt between nearby samples.
 TEST_P(SimTrajectory, AccelerationAndRateAreContinuous) {
