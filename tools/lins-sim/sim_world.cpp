@@ -25,7 +25,7 @@ std::string speed_text(double v) {
 SimWorld make_world(const WorldOptions& o) {
   SimWorld w;
   w.kind = o.kind;
-  w.route = route_spec(o.kind);
+  w.route = route_spec(o.kind, o.world_seed);  // the route belongs to the world: objects stand around it
   if (o.still_s) w.route.style.rest_s = *o.still_s;
   const double lap = loop_length(w.route);
   const double planned_s = o.seconds + (o.start_speed_mps > 0.0 ? kStartSpeedPlanMargin_s : 0.0);
