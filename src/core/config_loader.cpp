@@ -194,10 +194,22 @@ void check_consistency(const LoadState& st) {
   }
 }
 
+/// The built-in ports and sensor address are the VLP-16's; a model chosen without them gets its
+/// own factory defaults (RS-16: MSOP 6699, DIFOP 7788, sensor 192.168.1.200) unless they are given.
+void apply_model_defaults(LoadState& st) {
+  LidarConfig& l = st.config.lidar;
+  if (l.model != LidarModel::kRs16) return;
+  const LidarConfig rs16 = rs16_factory_defaults();
+  if (st.origins.count("lidar.port") == 0) l.port = rs16.port;
+  if (st.origins.count("lidar.aux_port") == 0) l.aux_port = rs16.aux_port;
+  if (st.origins.count("lidar.sensor_address") == 0) l.sensor_address = rs16.sensor_address;
+}
+
 Config finish(LoadState& st, const std::vector<std::string>& set_overrides) {
   for (const std::string& o : set_overrides) {
     apply_override(o, st);
   }
+  apply_model_defaults(st);
   check_consistency(st);
   return std::move(st.config);
 }

@@ -101,3 +101,31 @@ TEST(core_config_override, CrossKeyCheckNamesTheOverride) {
 
 }  // namespace
 }  // namespace lins
+
+namespace lins {
+namespace {
+
+// `lidar.model: rs16` alone selects the RS-16's factory ports and address; given keys win, and
+// a dumped configuration reads back to the same values.
+TEST(core_config_override, Rs16ModelSelectsItsFactoryPortsUnlessGiven) {
+  const Config rs = default_config({"lidar.model=rs16"});
+  EXPECT_EQ(rs.lidar.port, 6699);
+  EXPECT_EQ(rs.lidar.aux_port, 7788);
+  EXPECT_EQ(rs.lidar.sensor_address, "192.168.1.200");
+  const Config given =
+      default_config({"lidar.model=rs16", "lidar.port=2400", "lidar.sensor_address=10.0.0.5"});
+  EXPECT_EQ(given.lidar.port, 2400);
+  EXPECT_EQ(given.lidar.aux_port, 7788);
+  EXPECT_EQ(given.lidar.sensor_address, "10.0.0.5");
+  const Config file = load_config_from_string("lidar:\n  model: rs16\n  aux_port: 7789\n", "t.yaml");
+  EXPECT_EQ(file.lidar.port, 6699);
+  EXPECT_EQ(file.lidar.aux_port, 7789);
+  EXPECT_EQ(load_config_from_string(dump_config(rs), "dump.yaml"), rs);
+  const Config vlp = default_config({});
+  EXPECT_EQ(vlp.lidar.port, 2368);
+  EXPECT_EQ(vlp.lidar.aux_port, 8308);
+  EXPECT_EQ(vlp.lidar.sensor_address, "192.168.1.201");
+}
+
+}  // namespace
+}  // namespace lins

@@ -332,6 +332,10 @@ TEST(io_tools, DecodeSyntheticRs16WithDifop) {
   EXPECT_EQ(wrong.rows, 0U);
   EXPECT_NE(wrong.err.find("8 datagrams to UDP 6699"), std::string::npos) << wrong.err;
   EXPECT_NE(wrong.err.find("1 datagrams to UDP 7788"), std::string::npos) << wrong.err;
+  // The model alone selects its standard ports (MSOP 6699, DIFOP 7788).
+  const Synthetic model_only = decode_synthetic(pcap, "--set lidar.model=rs16", dir);
+  ASSERT_EQ(model_only.status, 0) << model_only.err;
+  EXPECT_EQ(model_only.rows, s.rows);
   // The same settings from a configuration file.
   const auto yaml = dir.file("rs16.yaml");
   test::write_bytes(yaml, "lidar:\n  model: rs16\n  port: 6699\n  aux_port: 7788\n");

@@ -21,9 +21,9 @@ namespace lins {
 struct LidarConfig {
   LidarModel model = LidarModel::kVlp16;          ///< lidar.model: vlp16 | vlp16_hires | rs16 (wins over the packet byte)
   std::string bind_address = "0.0.0.0";           ///< lidar.bind_address
-  std::uint16_t port = 2368;                      ///< lidar.port: data (Velodyne 2368, RS-16 MSOP 6699)
-  std::uint16_t aux_port = 8308;                  ///< lidar.aux_port: Velodyne position 8308, RS-16 DIFOP 7788
-  std::string sensor_address = "192.168.1.201";   ///< lidar.sensor_address: the only source accepted ("" = any)
+  std::uint16_t port = 2368;                      ///< lidar.port: data (Velodyne 2368, RS-16 MSOP 6699; the model's unless given)
+  std::uint16_t aux_port = 8308;                  ///< lidar.aux_port: Velodyne position 8308, RS-16 DIFOP 7788 (the model's unless given)
+  std::string sensor_address = "192.168.1.201";   ///< lidar.sensor_address: the only source accepted ("" = any; RS-16 default .200)
   double min_range = 0.4;                         ///< lidar.min_range, m
   double max_range = 130.0;                       ///< lidar.max_range, m
   double cut_azimuth_deg = 0.0;                   ///< lidar.cut_azimuth_deg: revolution boundary, deg [0,360)
@@ -40,6 +40,17 @@ struct LidarConfig {
 
   bool operator==(const LidarConfig&) const = default;
 };
+
+/// The RS-LiDAR-16's factory network settings (its user guide): what `lidar.model: rs16` takes
+/// for the keys the configuration does not give.
+[[nodiscard]] inline LidarConfig rs16_factory_defaults() {
+  LidarConfig c;
+  c.model = LidarModel::kRs16;
+  c.port = 6699;
+  c.aux_port = 7788;
+  c.sensor_address = "192.168.1.200";
+  return c;
+}
 
 struct ImuNoise {
   double accel_density = 0.0014;      ///< imu.noise.accel_density, m/s^2/sqrt(Hz) (MTi-G-710: 60 ug/sqrt(Hz))
