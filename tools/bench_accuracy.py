@@ -16,9 +16,11 @@ reported. `ci` is the small subset the test command runs with --bounds (exit 1 w
 breaks its bound).
 """
 import argparse
+import bisect
 import concurrent.futures
 import hashlib
 import json
+import math
 import os
 import random
 import shlex
@@ -80,8 +82,8 @@ def generate(set_name, count, first_seed):
         if start < 0.25:
             args += ['--still', '0']
             tags.append('no-still')
-        elif start < 0.5:
-            v = rng.uniform(2.0, 8.0)
+        elif start < 0.5:  # restarted mid-drive, at a speed the class reaches
+            v = rng.uniform(1.5, 2.5) if cls in ('parking', 'carpark') else rng.uniform(2.0, 8.0)
             args += ['--start-speed', f'{v:.1f}']
             tags.append(f'moving{v:.0f}')
         if rng.random() < 0.3:
@@ -148,6 +150,114 @@ def evaluate(b, gt, est, out_json, log):
         return json.load(f)
 
 
+def read_rows(path, width):
+    rows = []
+    with open(path) as f:
+        for line in f:
+            v = line.split('#', 1)[0].split()
+            if len(v) == width:
+                rows.append([float(x) for x in v])
+    return rows
+
+
+def quat_to_rot(x, y, z, w):
+    n = math.sqrt(x * x + y * y + z * z + w * w)
+    x, y, z, w = x / n, y / n, z / n, w / n
+    return [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
+
+
+def mat_vec(m, v):
+    return [sum(m[i][k] * v[k] for k in range(3)) for i in range(3)]
+
+
+def mat_mul(a, b):
+    return [[sum(a[i][k] * b[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
+
+
+def transpose(m):
+    return [[m[j][i] for j in range(3)] for i in range(3)]
+
+
+def solve3(m, v):
+    """m^-1 v for a symmetric positive 3x3 (Cramer); None when singular."""
+    det = (m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+           - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+           + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]))
+    if not det > 0.0:
+        return None
+    out = []
+    for c in range(3):
+        mc = [[v[i] if j == c else m[i][j] for j in range(3)] for i in range(3)]
+        out.append((mc[0][0] * (mc[1][1] * mc[2][2] - mc[1][2] * mc[2][1])
+                    - mc[0][1] * (mc[1][0] * mc[2][2] - mc[1][2] * mc[2][0])
+                    + mc[0][2] * (mc[1][0] * mc[2][1] - mc[1][1] * mc[2][0])) / det)
+    return out
+
+
+STATUS_TRACKING = 1
+COV_FLOOR_M2 = 1e-6  # (1 mm)^2 on each axis: the anchored error at the start is exactly zero
+
+
+def consistency(gt_path, poses_path, cov_path):
+    """Honest covariance (issue 17): each published pose's position error (anchored at the first
+    pose, as lins-eval's end drift) against the position covariance published with it
+    (poses.cov). Returns the share of poses inside 3 sigma on every axis, the NEES distribution
+    and how many `tracking` poses had an error beyond 3 sigma."""
+    gt = read_rows(gt_path, 8)
+    est = read_rows(poses_path, 8)
+    cov = read_rows(cov_path, 8)
+    if not gt or not est or len(cov) != len(est):
+        return None
+    times = [g[0] for g in gt]
+
+    def gt_at(t):
+        i = bisect.bisect_left(times, t)
+        if i <= 0:
+            return gt[0][1:4], gt[0]
+        if i >= len(gt):
+            return gt[-1][1:4], gt[-1]
+        a, b = gt[i - 1], gt[i]
+        f = (t - a[0]) / (b[0] - a[0]) if b[0] > a[0] else 0.0
+        return [a[k] + f * (b[k] - a[k]) for k in (1, 2, 3)], (a if f < 0.5 else b)
+
+    first = next((k for k, c in enumerate(cov) if int(c[1]) != 0 and gt[0][0] <= est[k][0]
+                  <= gt[-1][0]), None)
+    if first is None:
+        return None
+    p_gt0, g0 = gt_at(est[first][0])
+    e0 = est[first]
+    r_anchor = mat_mul(quat_to_rot(*g0[4:8]), transpose(quat_to_rot(*e0[4:8])))
+    nees, inside, tracking, tracking_out = [], 0, 0, 0
+    for k in range(first, len(est)):
+        t = est[k][0]
+        if t > gt[-1][0] or int(cov[k][1]) == 0:  # after the ground truth, or initializing
+            continue
+        d = [est[k][i + 1] - e0[i + 1] for i in range(3)]
+        p = mat_vec(r_anchor, d)
+        g, _ = gt_at(t)
+        err = [p[i] + p_gt0[i] - g[i] for i in range(3)]
+        c = cov[k][2:8]
+        m = [[c[0], c[1], c[2]], [c[1], c[3], c[4]], [c[2], c[4], c[5]]]
+        m = mat_mul(mat_mul(r_anchor, m), transpose(r_anchor))
+        for i in range(3):
+            m[i][i] += COV_FLOOR_M2
+        x = solve3(m, err)
+        q = sum(err[i] * x[i] for i in range(3)) if x is not None else float('inf')
+        nees.append(q)
+        ok = all(abs(err[i]) <= 3.0 * math.sqrt(max(m[i][i], 0.0)) for i in range(3))
+        inside += ok
+        if int(cov[k][1]) == STATUS_TRACKING:
+            tracking += 1
+            tracking_out += not ok
+    if not nees:
+        return None
+    return {'inside_3sigma_pct': 100.0 * inside / len(nees),
+            'nees_median': statistics.median(nees), 'nees_p99': percentile(nees, 0.99),
+            'tracking_beyond_3sigma': tracking_out, 'tracking_poses': tracking}
+
+
 def counter(stats, key):
     return stats.get('counters', {}).get(key, 0)
 
@@ -171,6 +281,8 @@ def run_drive(b, work, drive):
         for kind, fname in (('po', 'odometry.tum'), ('mro', 'mapped.tum'), ('poses', 'poses.tum')):
             res[kind] = evaluate(b, gt, os.path.join(out, fname),
                                  os.path.join(out, kind + '.eval.json'), log)
+        res['nees'] = consistency(gt, os.path.join(out, 'poses.tum'),
+                                  os.path.join(out, 'poses.cov'))
         with open(os.path.join(out, 'stats.json')) as f:
             stats = json.load(f)
         published = max(sum(counter(stats, 'poses.' + k) for k in
@@ -199,6 +311,13 @@ METRICS = [  # (column, result kind, lins-eval key, format)
     ('MRO max err m', 'mro', 'max_error_anchored_m', '{:.2f}'),
 ]
 EXTRA = [('resets', 'resets', '{:d}'), ('degraded %', 'degraded_pct', '{:.1f}')]
+NEES = [('in 3σ %', 'inside_3sigma_pct', '{:.1f}'), ('NEES med', 'nees_median', '{:.2f}'),
+        ('NEES p99', 'nees_p99', '{:.1f}'), ('tracking > 3σ', 'tracking_beyond_3sigma', '{:d}')]
+
+
+def nees_value(res, key):
+    n = res.get('nees') if not res['error'] else None
+    return None if n is None else n[key]
 FAILED = float('inf')  # a drive without a score counts as the worst in the distribution
 
 
@@ -213,7 +332,8 @@ def fmt(v, f):
 
 
 def rows_for(results):
-    header = ['drive', 'set-up', 'dist m'] + [m[0] for m in METRICS] + [e[0] for e in EXTRA]
+    header = (['drive', 'set-up', 'dist m'] + [m[0] for m in METRICS] + [e[0] for e in EXTRA]
+              + [n[0] for n in NEES])
     rows = []
     for r in results:
         d = r['drive']
@@ -221,6 +341,8 @@ def rows_for(results):
         row = [d['name'], d['tags'], f'{dist:.0f}']
         row += [fmt(value(r, k, key), f) for _, k, key, f in METRICS]
         row += ['-' if r['error'] else f.format(r[key]) for _, key, f in EXTRA]
+        row += ['-' if nees_value(r, key) is None else f.format(nees_value(r, key))
+                for _, key, f in NEES]
         rows.append(row)
     return header, rows
 
@@ -249,6 +371,12 @@ def distribution(results):
             f2 = '{:.1f}'
             rows.append([name] + [f2.format(x) for x in (statistics.median(vals),
                                                          percentile(vals, 0.9), max(vals))])
+    for name, key, f in NEES:
+        vals = [nees_value(r, key) for r in results if nees_value(r, key) is not None]
+        if vals:
+            rows.append([name] + [f.format(x) if isinstance(x, int) else '{:.2f}'.format(x)
+                                  for x in (statistics.median(vals), percentile(vals, 0.9),
+                                            max(vals))])
     failed = sum(1 for r in results if r['error'])
     return header, rows, failed
 
@@ -308,7 +436,13 @@ def check_bounds(results, path):
                 continue
             r = by_name[name]
             kind, _, key = what.partition('.')
-            v = r.get(key, FAILED) if kind == 'run' else value(r, kind, key)
+            if kind == 'run':
+                v = r.get(key, FAILED)
+            elif kind == 'nees':
+                v = nees_value(r, key)
+                v = FAILED if v is None else v
+            else:
+                v = value(r, kind, key)
             if r['error'] or not v <= float(limit):
                 bad.append(f"{name}: {what} = {fmt(v, '{:.3f}')} > bound {limit}"
                            + (f" ({r['error']})" if r['error'] else ''))

@@ -16,6 +16,17 @@ void TumWriter::write(TimeNs t, const Eigen::Vector3d& p, const Eigen::Quaternio
   ++lines_;
 }
 
+PoseCovarianceWriter::PoseCovarianceWriter(const std::string& path) : out_(path) {}
+
+void PoseCovarianceWriter::write(TimeNs t, PoseStatus status,
+                                 const Eigen::Matrix<double, 6, 6>& c) {
+  char line[256];
+  const int n = std::snprintf(line, sizeof line, "%.9f %u %.9g %.9g %.9g %.9g %.9g %.9g\n",
+                              to_seconds(t), static_cast<unsigned>(status), c(0, 0), c(0, 1),
+                              c(0, 2), c(1, 1), c(1, 2), c(2, 2));
+  out_.write(line, static_cast<std::size_t>(std::clamp(n, 0, static_cast<int>(sizeof line) - 1)));
+}
+
 EstimationChain::EstimationChain(const Config& config, const LidarGeometry& geometry)
     : lio_(config, geometry),
       mapper_(std::make_unique<mapping::MapRefiner>(mapping::params_from_config(config.mapping))),
@@ -128,12 +139,17 @@ pipeline::PoseSample to_pose_sample(const fusion::PublishedPose& p) {
   return s;
 }
 
-OutputStage::OutputStage(pipeline::PosePublisher* publisher, TumWriter* poses)
-    : predictor_(fusion::PredictorParams{}), publisher_(publisher), poses_(poses) {}
+OutputStage::OutputStage(pipeline::PosePublisher* publisher, TumWriter* poses,
+                         PoseCovarianceWriter* covariance)
+    : predictor_(fusion::PredictorParams{}),
+      publisher_(publisher),
+      poses_(poses),
+      covariance_(covariance) {}
 
 pipeline::PoseSample OutputStage::process_imu(const ImuSample& s, TimeNs now) {
   const fusion::PublishedPose p = predictor_.process_imu(s);
   if (poses_ != nullptr) poses_->write(p.time, p.p, p.q);
+  if (covariance_ != nullptr) covariance_->write(p.time, p.status, p.covariance);
   const pipeline::PoseSample sample = to_pose_sample(p);
   count_status(p.status);
   if (publisher_ != nullptr && publisher_->publish(sample, now)) ++published_;

@@ -119,6 +119,20 @@ class TumWriter {
   std::uint64_t lines_ = 0;
 };
 
+/// Writes "time status c_xx c_xy c_xz c_yy c_yz c_zz" lines beside poses.tum (poses.cov): the
+/// published position covariance (m^2, world frame) and PoseStatus of each IMU-rate pose, so
+/// the published uncertainty can be checked against the real error (NEES, docs/accuracy.md).
+class PoseCovarianceWriter {
+ public:
+  explicit PoseCovarianceWriter(const std::string& path);  ///< throws naming the file
+  void write(TimeNs t, PoseStatus status, const Eigen::Matrix<double, 6, 6>& covariance);
+  void finish() { out_.finish(); }
+  void commit() { out_.commit(); }
+
+ private:
+  AtomicFile out_;
+};
+
 class EstimationChain {
  public:
   EstimationChain(const Config& config, const LidarGeometry& geometry);
@@ -159,8 +173,9 @@ struct PoseStatusCounts {
 
 class OutputStage {
  public:
-  /// `publisher` and `poses` are optional (nullptr) and not owned.
-  OutputStage(pipeline::PosePublisher* publisher, TumWriter* poses);
+  /// `publisher`, `poses` and `covariance` are optional (nullptr) and not owned.
+  OutputStage(pipeline::PosePublisher* publisher, TumWriter* poses,
+              PoseCovarianceWriter* covariance = nullptr);
 
   /// One IMU sample in, one pose out; `now` (steady clock ns) paces the MAVLink heartbeat.
   pipeline::PoseSample process_imu(const ImuSample& s, TimeNs now);
@@ -178,6 +193,7 @@ class OutputStage {
   fusion::ImuRatePredictor predictor_;
   pipeline::PosePublisher* publisher_;
   TumWriter* poses_;
+  PoseCovarianceWriter* covariance_;
   std::uint64_t published_ = 0;
   PoseStatusCounts status_;
   bool imu_only_ = false;

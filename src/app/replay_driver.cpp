@@ -35,7 +35,7 @@ class DeterministicReplay {
         imu_fe_(c),
         chain_(c, lidar_fe_.geometry()),
         out_(out),
-        output_(out.publisher.get(), out.poses.get()),
+        output_(out.publisher.get(), out.poses.get(), out.poses_covariance.get()),
         progress_(o.progress) {}
 
   void run() {
@@ -149,6 +149,7 @@ void run_threaded_replay(const CliOptions& o, const Config& c, HeldSource& lidar
   PipelineSinks sinks;
   sinks.publisher = out.publisher.get();
   sinks.poses = out.poses.get();
+  sinks.poses_covariance = out.poses_covariance.get();
   sinks.odometry = out.odometry.get();
   sinks.mapped = out.mapped.get();
   const std::atomic<bool> never{false};
@@ -195,7 +196,8 @@ int run_replay(const CliOptions& o, const Config& c) {
   }
   out.finish();  // throws naming the file on a write error (main: exit 1)
   spdlog::info(
-      "wrote {}/odometry.tum ({} poses), mapped.tum, poses.tum ({} poses), map.pcd, stats.json",
+      "wrote {}/odometry.tum ({} poses), mapped.tum, poses.tum ({} poses), poses.cov, map.pcd, "
+      "stats.json",
       o.out_dir.string(), out.odometry->lines(), out.poses->lines());
   return 0;
 }

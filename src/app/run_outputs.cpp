@@ -18,7 +18,8 @@ ReplayOutputs::ReplayOutputs(const std::filesystem::path& d, const Config& confi
     : dir(d),
       odometry(std::make_unique<TumWriter>((d / "odometry.tum").string())),
       mapped(std::make_unique<TumWriter>((d / "mapped.tum").string())),
-      poses(std::make_unique<TumWriter>((d / "poses.tum").string())) {
+      poses(std::make_unique<TumWriter>((d / "poses.tum").string())),
+      poses_covariance(std::make_unique<PoseCovarianceWriter>((d / "poses.cov").string())) {
   std::error_code ec;
   std::filesystem::remove(map_staging(), ec);  // a crashed run's leftover is not this run's map
   if (publish)
@@ -45,9 +46,11 @@ void ReplayOutputs::finish() {
   const std::string json = stats.to_json();
   js.write(json.data(), json.size());
   for (TumWriter* t : {odometry.get(), mapped.get(), poses.get()}) t->finish();
+  poses_covariance->finish();
   js.finish();
   // Everything is on disk: only now is an earlier run's output replaced.
   for (TumWriter* t : {odometry.get(), mapped.get(), poses.get()}) t->commit();
+  poses_covariance->commit();
   if (std::filesystem::exists(map_staging())) commit_staged(map_staging(), dir / "map.pcd");
   js.commit();
 }

@@ -19,7 +19,7 @@ namespace lins::app {
 /// Every output is written under a temporary name (NAME.tmp, atomic_file.hpp) and only
 /// finish() puts them in place: a failed run leaves an earlier run's files in DIR untouched.
 struct ReplayOutputs {
-  /// Opens DIR/odometry.tum.tmp, mapped.tum.tmp, poses.tum.tmp; a publisher to output.* when
+  /// Opens DIR/odometry.tum.tmp, mapped.tum.tmp, poses.tum.tmp, poses.cov.tmp; a publisher to output.* when
   /// `publish`.
   ReplayOutputs(const std::filesystem::path& dir, const Config& config, bool publish);
   /// Not finished: every temporary file is removed.
@@ -36,6 +36,7 @@ struct ReplayOutputs {
   std::unique_ptr<TumWriter> odometry;
   std::unique_ptr<TumWriter> mapped;
   std::unique_ptr<TumWriter> poses;
+  std::unique_ptr<PoseCovarianceWriter> poses_covariance;  ///< poses.cov, line by line with poses
   std::unique_ptr<pipeline::PosePublisher> publisher;
   RunStats stats;
 };

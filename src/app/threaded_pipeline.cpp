@@ -66,7 +66,7 @@ class Pipeline {
         lidar_fe_(c),
         imu_fe_(c),
         chain_(c, lidar_fe_.geometry()),
-        output_(sinks.publisher, sinks.poses),
+        output_(sinks.publisher, sinks.poses, sinks.poses_covariance),
         pacer_(o.speed),
         scans_(o.scan_ring, o.live ? OverflowPolicy::kDropNewest : OverflowPolicy::kBlock, 5s),
         released_(64, OverflowPolicy::kDropNewest),

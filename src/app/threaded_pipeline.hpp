@@ -30,6 +30,7 @@ namespace lins::app {
 struct PipelineSinks {
   pipeline::PosePublisher* publisher = nullptr;   ///< optional
   TumWriter* poses = nullptr;                     ///< optional (replay)
+  PoseCovarianceWriter* poses_covariance = nullptr;  ///< optional (replay)
   TumWriter* odometry = nullptr;                  ///< optional (replay)
   TumWriter* mapped = nullptr;                    ///< optional (replay)
   pipeline::SystemdNotifier* notifier = nullptr;  ///< optional (run): WATCHDOG=1 from output

@@ -2,8 +2,11 @@
 // lins-sim (pcap + xlog + ground truth) -> linsd replay --deterministic -> lins-eval.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+
 #include "tests/e2e/e2e_support.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -141,6 +144,41 @@ TEST(E2eStream, OnePosePerImuSampleWithoutJumps) {
     }
   }
   EXPECT_LE(worst_excess, 0.0) << "step at pose " << worst << " exceeds the motion bound";
+}
+
+// poses.cov carries the published position covariance of every IMU-rate pose, line by line
+// with poses.tum (same times), with the status that stats.json counts.
+TEST(E2eStream, CovarianceFileFollowsThePosesLineByLine) {
+  const Drive d = make_drive("city", 30, 2);
+  const auto poses = read_tum(d.run_dir() / "poses.tum");
+  std::ifstream in(d.run_dir() / "poses.cov");
+  ASSERT_TRUE(in) << "no poses.cov";
+  std::array<std::size_t, 5> per_status{};
+  std::size_t n = 0;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    double t = 0, xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
+    unsigned status = 99;
+    ASSERT_TRUE(ls >> t >> status >> xx >> xy >> xz >> yy >> yz >> zz) << line;
+    ASSERT_LT(n, poses.size());
+    EXPECT_NEAR(t, poses[n].t, 1e-9) << "line " << n;
+    ASSERT_LT(status, per_status.size()) << line;
+    ++per_status[status];
+    if (status != 0) {  // not initializing: a positive semi-definite 3x3 block
+      const Eigen::Matrix3d c = (Eigen::Matrix3d() << xx, xy, xz, xy, yy, yz, xz, yz, zz).finished();
+      EXPECT_GT(c.trace(), 0.0) << line;
+      EXPECT_GE(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(c).eigenvalues().minCoeff(),
+                -1e-12) << line;
+    }
+    ++n;
+  }
+  EXPECT_EQ(n, poses.size());
+  const std::string stats = slurp(d.run_dir() / "stats.json");
+  EXPECT_EQ(per_status[0], json_number(stats, "poses.initializing"));
+  EXPECT_EQ(per_status[1], json_number(stats, "poses.tracking"));
+  EXPECT_EQ(per_status[2], json_number(stats, "poses.degraded"));
+  EXPECT_GT(per_status[1], n / 2);
 }
 
 // Issue 5: with loop closure on, the city drive (60 s, seed 1: once round the block, back past

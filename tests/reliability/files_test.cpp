@@ -16,7 +16,8 @@
 namespace lins::reliability {
 namespace {
 
-constexpr std::array kOutputs{"odometry.tum", "mapped.tum", "poses.tum", "map.pcd", "stats.json"};
+constexpr std::array kOutputs{"odometry.tum", "mapped.tum", "poses.tum", "poses.cov", "map.pcd",
+                             "stats.json"};
 
 /// `linsd replay --deterministic` into `out` without clearing it first.
 CommandResult replay_into(const fs::path& out, const fs::path& pcap, const fs::path& imu) {
