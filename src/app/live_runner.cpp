@@ -111,6 +111,7 @@ class ConfiguredSerial final : public io::Source {
 bool save_map(const EstimationChain& chain, const std::filesystem::path& path) {
   const std::filesystem::path tmp = staging_path(path);
   try {
+    if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
     const auto n = chain.mapper().save_map(tmp);
     commit_staged(tmp, path);
     spdlog::info("linsd: saved {} map points to {}", n, path.string());
@@ -153,21 +154,29 @@ int run_live(const CliOptions& o, const Config& c) {
                c.lidar.bind_address, c.lidar.port, c.lidar.aux_port, c.imu.device, c.imu.baud,
                c.output.destination, c.output.format);
   notifier.ready();
-  std::filesystem::path state_dir;
-  if (const char* d = std::getenv("STATE_DIRECTORY")) state_dir = d;
-  if (state_dir.empty()) spdlog::info("linsd: no STATE_DIRECTORY: the map is not saved at exit");
+  // mapping.map_path, relative to the state directory (an absolute path is taken as it is).
+  std::filesystem::path map_file;
+  if (const char* d = std::getenv("STATE_DIRECTORY")) {
+    if (*d != '\0') map_file = std::filesystem::path(d) / c.mapping.map_path;
+  }
+  if (!c.mapping.enabled) {
+    spdlog::info("linsd: mapping.enabled is false: no map-refined odometry, no map to save");
+  } else if (map_file.empty()) {
+    spdlog::info("linsd: no STATE_DIRECTORY: the map is not saved at exit");
+  }
   bool saved = true;
   po.save_request = &g_save;
-  po.on_save_request = [&state_dir](const EstimationChain& chain) {
-    if (state_dir.empty()) {
+  po.on_save_request = [&map_file](const EstimationChain& chain) {
+    if (map_file.empty()) {
       spdlog::warn("linsd: map save requested (SIGUSR1), but there is no STATE_DIRECTORY");
       return;
     }
-    (void)save_map(chain, state_dir / "map.pcd");
+    (void)save_map(chain, map_file);
   };
   run_threaded_pipeline(c, po, lidar, imu, sinks, g_stop, stats,
-                        [&state_dir, &saved](const EstimationChain& chain) {
-                          if (!state_dir.empty()) saved = save_map(chain, state_dir / "map.pcd");
+                        [&map_file, &saved](const EstimationChain& chain) {
+                          if (!map_file.empty() && chain.mapping_enabled())
+                            saved = save_map(chain, map_file);
                         });
   notifier.stopping();
   stats.set_counter("publisher.sent", publisher.stats().sent);

@@ -29,7 +29,9 @@ void PoseCovarianceWriter::write(TimeNs t, PoseStatus status,
 
 EstimationChain::EstimationChain(const Config& config, const LidarGeometry& geometry)
     : lio_(config, geometry),
-      mapper_(std::make_unique<mapping::MapRefiner>(mapping::params_from_config(config.mapping))),
+      mapper_(config.mapping.enabled ? std::make_unique<mapping::MapRefiner>(
+                                           mapping::params_from_config(config.mapping))
+                                     : nullptr),
       job_(lio_.params().max_scan_points) {}
 
 std::optional<OdometryUpdate> EstimationChain::process_odometry(const Scan& scan, ScanRecord& rec,
@@ -79,6 +81,7 @@ mapping::MappingOutput EstimationChain::process_mapping(const MappingJob& job) {
 std::optional<EstimateUpdate> EstimationChain::process_scan(const Scan& scan, ScanRecord& rec) {
   const auto o = process_odometry(scan, rec, job_);
   if (!o) return std::nullopt;
+  if (!mapping_enabled()) return fuser_.on_odometry(*o);
   const mapping::MappingOutput m = process_mapping(job_);
   rec.mapping_ns = m.process_ns;
   (void)fuser_.on_mapping(m);  // the newest odometry is older than this scan: nothing re-issued

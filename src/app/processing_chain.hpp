@@ -150,6 +150,9 @@ class EstimationChain {
   [[nodiscard]] std::size_t job_capacity() const noexcept { return lio_.params().max_scan_points; }
 
   [[nodiscard]] const estimator::LidarInertialOdometry& lio() const noexcept { return lio_; }
+  /// mapping.enabled: false builds no map refiner (no MRO, no map).
+  [[nodiscard]] bool mapping_enabled() const noexcept { return mapper_ != nullptr; }
+  /// Only with mapping_enabled().
   [[nodiscard]] const mapping::MapRefiner& mapper() const noexcept { return *mapper_; }
 
  private:

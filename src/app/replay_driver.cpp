@@ -104,7 +104,7 @@ class DeterministicReplay {
     if (!update) return;
     output_.process_estimate(*update);
     out_.odometry->write(update->time, update->odometry_pose);
-    out_.mapped->write(update->time, update->mapped_pose);
+    if (chain_.mapping_enabled()) out_.mapped->write(update->time, update->mapped_pose);
   }
 
   void fill_stats() {
@@ -116,7 +116,7 @@ class DeterministicReplay {
     s.set_counter("pcap.truncated", lidar_.source().stats().truncated);
     add_source_counters(s, "source.lidar", lidar_.stats());
     add_source_counters(s, "source.imu", imu_.stats());
-    chain_.mapper().save_map(out_.map_staging());
+    if (chain_.mapping_enabled()) chain_.mapper().save_map(out_.map_staging());
   }
 
   HeldSource& lidar_;
@@ -155,7 +155,9 @@ void run_threaded_replay(const CliOptions& o, const Config& c, HeldSource& lidar
   const std::atomic<bool> never{false};
   run_threaded_pipeline(
       c, po, lidar, imu, sinks, never, out.stats,
-      [&out](const EstimationChain& chain) { chain.mapper().save_map(out.map_staging()); });
+      [&out](const EstimationChain& chain) {
+        if (chain.mapping_enabled()) chain.mapper().save_map(out.map_staging());
+      });
 }
 
 /// Why a finished replay is not a result (empty = it is).

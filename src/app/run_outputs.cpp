@@ -51,7 +51,11 @@ void ReplayOutputs::finish() {
   // Everything is on disk: only now is an earlier run's output replaced.
   for (TumWriter* t : {odometry.get(), mapped.get(), poses.get()}) t->commit();
   poses_covariance->commit();
-  if (std::filesystem::exists(map_staging())) commit_staged(map_staging(), dir / "map.pcd");
+  if (std::filesystem::exists(map_staging())) {
+    commit_staged(map_staging(), dir / "map.pcd");
+  } else {
+    std::filesystem::remove(dir / "map.pcd");  // this run built no map (mapping.enabled false)
+  }
   js.commit();
 }
 
@@ -163,6 +167,8 @@ void add_chain_counters(RunStats& s, const EstimationChain& chain) {
   s.set_counter("estimator.imu_nonfinite", c.imu_nonfinite);
   s.set_counter("estimator.unverified_scans", c.unverified_scans);
   s.set_counter("estimator.flagged_scans", c.flagged_scans);
+  s.set_mapping_enabled(chain.mapping_enabled());
+  if (!chain.mapping_enabled()) return;
   s.set_counter("mapping.keyframes", chain.mapper().keyframes());
   s.set_counter("mapping.loop_closures", chain.mapper().loop_closures());
 }

@@ -63,12 +63,16 @@ void RunStats::merge(const RunStats& o) noexcept {
 std::string RunStats::to_json() const {
   std::ostringstream os;
   os << "{\n  \"scans\": " << scans_ << ",\n  \"stage_timing_ms\": {\n";
+  bool first_stage = true;
   for (std::size_t i = 0; i < kStages; ++i) {
+    if (!mapping_enabled_ && (i == kMapping || i == kScanTotal)) continue;
     const auto& h = timing_[i];
-    os << "    \"" << kStageNames[i] << "\": {\"median\": " << number(ms(h, 0.5))
-       << ", \"p99\": " << number(ms(h, 0.99)) << ", \"max\": " << number(ms(h, 1.0))
-       << ", \"count\": " << h.count() << "}" << (i + 1 < kStages ? ",\n" : "\n");
+    os << (first_stage ? "" : ",\n") << "    \"" << kStageNames[i] << "\": {\"median\": "
+       << number(ms(h, 0.5)) << ", \"p99\": " << number(ms(h, 0.99)) << ", \"max\": "
+       << number(ms(h, 1.0)) << ", \"count\": " << h.count() << "}";
+    first_stage = false;
   }
+  os << "\n";
   const double n = scans_ == 0 ? 1.0 : static_cast<double>(scans_);
   const auto mean = [n](std::uint64_t v) { return number(static_cast<double>(v) / n); };
   os << "  },\n  \"features_mean_per_scan\": {\"sharp\": " << mean(sharp_)

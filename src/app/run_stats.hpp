@@ -20,6 +20,8 @@ class RunStats {
   void add_scan(const ScanRecord& r) noexcept;
   /// Mapping time of a scan refined on the mapping thread.
   void add_mapping_ns(std::int64_t ns) noexcept { timing_[kMapping].add(ns); }
+  /// mapping.enabled false: stats.json then has no mapping or scan_total timings.
+  void set_mapping_enabled(bool enabled) noexcept { mapping_enabled_ = enabled; }
   /// Output stage time per IMU sample (pop -> datagram handed to the socket).
   void add_output_ns(std::int64_t ns) noexcept { timing_[kOutput].add(ns); }
   /// IMU frame complete at the serial source -> pose datagram handed to the socket.
@@ -61,6 +63,7 @@ class RunStats {
       "estimator_total", "mapping", "scan_total", "output_per_imu_sample", "imu_to_datagram"};
 
   std::array<pipeline::LatencyHistogram, kStages> timing_{};
+  bool mapping_enabled_ = true;
   std::uint64_t scans_ = 0;
   std::uint64_t sharp_ = 0, less_sharp_ = 0, flat_ = 0, less_flat_ = 0;
   std::uint64_t edge_matches_ = 0, plane_matches_ = 0;

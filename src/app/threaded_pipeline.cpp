@@ -89,12 +89,14 @@ class Pipeline {
     std::thread lidar_thread([this] { lidar_rx(); });
     std::thread imu_thread([this] { imu_rx(); });
     std::thread est_thread([this] { estimator(); });
-    std::thread map_thread([this] { mapping(); });
+    // mapping.enabled false: no mapping thread at all (the estimator reports the ring depths).
+    std::thread map_thread;
+    if (chain_.mapping_enabled()) map_thread = std::thread([this] { mapping(); });
     std::thread out_thread([this] { output(); });
     lidar_thread.join();
     imu_thread.join();
     est_thread.join();
-    map_thread.join();
+    if (map_thread.joinable()) map_thread.join();
     out_thread.join();
     for (const auto& w : rt.warnings) spdlog::warn("{}", w);
     for (const auto& w : thread_warnings_) spdlog::warn("{}", w);
@@ -201,6 +203,7 @@ class Pipeline {
       }
     }
     est_done_.store(true, std::memory_order_release);
+    if (!chain_.mapping_enabled()) map_done_.store(true, std::memory_order_release);
   }
 
   /// A free mapping job: live takes one only if the mapper keeps up (else the scan is not
@@ -219,7 +222,8 @@ class Pipeline {
 
   void process_scan(const Scan& scan) {
     ScanRecord rec;
-    const std::optional<std::uint16_t> job = free_job();
+    const std::optional<std::uint16_t> job =
+        chain_.mapping_enabled() ? free_job() : std::optional<std::uint16_t>{};
     MappingJob& target = job ? jobs_[*job] : spare_job_;
     const auto o = chain_.process_odometry(scan, rec, target);
     (void)released_.push(scan.pool_index);
@@ -231,7 +235,11 @@ class Pipeline {
     if (job && (!o || to_mapping_.push(*job) != PushResult::kPushed)) (void)free_jobs_.push(*job);
     if (opt_.on_scan_processed) opt_.on_scan_processed(est_stats_.scans());
     if (est_stats_.scans() % kDepthReportScans == 0) {
-      depth_report_due_.store(true, std::memory_order_release);
+      if (chain_.mapping_enabled()) {
+        depth_report_due_.store(true, std::memory_order_release);
+      } else {
+        report_depths();
+      }
     }
   }
 
