@@ -2,7 +2,7 @@
 include(GoogleTest)
 
 # Test support: shared-data lookup and a global allocation counter.
-add_library(lins_test_support STATIC EXCLUDE_FROM_ALL support/shared_data.cpp)
+add_library(lins_test_support STATIC EXCLUDE_FROM_ALL support/shared_data.cpp support/child_process.cpp)
 target_link_libraries(lins_test_support PUBLIC lins_options)
 target_compile_definitions(lins_test_support PUBLIC LINS_SHARED_DIR="${LINS_SHARED_DIR}")
 # Replaces global operator new/delete; link it only into programs that count allocations.

@@ -6,12 +6,10 @@
 #include <gtest/gtest.h>
 
 #include "tests/e2e/e2e_support.hpp"
-#include <fcntl.h>
+#include "tests/support/child_process.hpp"
 #include <netinet/in.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/socket.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
@@ -29,8 +27,6 @@
 #include "drivers/xsens/xbus_writer.hpp"
 #include "drivers/xsens/xsens_device_configurator.hpp"
 #include "tools/lins-sim/mti_emulator.hpp"
-
-extern char** environ;
 
 namespace {
 
@@ -104,62 +100,7 @@ std::uint16_t free_udp_port() {
   return ntohs(a.sin_port);
 }
 
-/// A child process with stdout + stderr to `log`; extra environment entries appended.
-class Child {
- public:
-  Child(const std::vector<std::string>& args, const fs::path& log,
-        const std::vector<std::string>& extra_env = {}) {
-    std::vector<char*> argv;
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    std::vector<std::string> env_store = extra_env;
-    std::vector<char*> envp;
-    for (char** e = environ; *e != nullptr; ++e) envp.push_back(*e);
-    for (auto& e : env_store) envp.push_back(e.data());
-    envp.push_back(nullptr);
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&fa, 1, 2);
-    if (posix_spawn(&pid_, args[0].c_str(), &fa, nullptr, argv.data(), envp.data()) != 0) pid_ = -1;
-    posix_spawn_file_actions_destroy(&fa);
-  }
-  ~Child() {
-    if (pid_ > 0 && !exited_) {
-      ::kill(pid_, SIGKILL);
-      int st = 0;
-      ::waitpid(pid_, &st, 0);
-    }
-  }
-  Child(const Child&) = delete;
-  Child& operator=(const Child&) = delete;
-
-  [[nodiscard]] bool started() const { return pid_ > 0; }
-  void signal(int sig) const {
-    if (pid_ > 0 && !exited_) ::kill(pid_, sig);
-  }
-  /// Waits up to `timeout`; returns the exit code (-1: still running or killed by a signal).
-  int wait(Clock::duration timeout) {
-    const auto deadline = Clock::now() + timeout;
-    while (!exited_) {
-      int st = 0;
-      const pid_t r = ::waitpid(pid_, &st, WNOHANG);
-      if (r == pid_) {
-        exited_ = true;
-        code_ = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-        break;
-      }
-      if (Clock::now() >= deadline) return -1;
-      std::this_thread::sleep_for(2ms);
-    }
-    return code_;
-  }
-
- private:
-  pid_t pid_ = -1;
-  bool exited_ = false;
-  int code_ = -1;
-};
+using Child = lins::test::ChildProcess;
 
 double path_length(const std::vector<Pose>& gt) {
   double d = 0;
@@ -236,7 +177,7 @@ TEST(LiveDaemon, PosePerImuSampleMatchesReplayAndStopsCleanly) {
               dir / "linsd.log", {"STATE_DIRECTORY=" + (dir / "state").string()});
   ASSERT_TRUE(linsd.started());
 
-  ASSERT_EQ(sim.wait(std::chrono::seconds(kDriveSeconds + 60)), 0) << slurp(dir / "sim.log");
+  ASSERT_EQ(sim.wait(std::chrono::seconds(kDriveSeconds + 60)).code, 0) << slurp(dir / "sim.log");
   std::this_thread::sleep_for(1s);  // the last samples through the output stage
   // The map on request, while running: SIGUSR1 -> $STATE_DIRECTORY/map.pcd.
   EXPECT_FALSE(fs::exists(dir / "state" / "map.pcd"));
@@ -251,10 +192,10 @@ TEST(LiveDaemon, PosePerImuSampleMatchesReplayAndStopsCleanly) {
   EXPECT_GT(saved_on_request, 100U);
   const auto term = Clock::now();
   linsd.signal(SIGTERM);
-  const int linsd_rc = linsd.wait(10s);
+  const int linsd_rc = linsd.wait(10s).code;
   const double stop_s = std::chrono::duration<double>(Clock::now() - term).count();
   listen.signal(SIGINT);
-  EXPECT_EQ(listen.wait(5s), 0);
+  EXPECT_EQ(listen.wait(5s).code, 0);
   const std::string log = slurp(dir / "linsd.log");
   EXPECT_EQ(linsd_rc, 0) << log;
   if (kRealTimeBuild) {
@@ -277,7 +218,7 @@ TEST(LiveDaemon, PosePerImuSampleMatchesReplayAndStopsCleanly) {
                 (dir / "rec" / "imu.xlog").string(), "--out", (dir / "replay").string(),
                 "--deterministic", "--no-progress"},
                dir / "replay.log");
-  ASSERT_EQ(replay.wait(120s), 0) << slurp(dir / "replay.log");
+  ASSERT_EQ(replay.wait(120s).code, 0) << slurp(dir / "replay.log");
 
   const auto live = read_tum(dir / "live.tum");
   const auto ref = read_tum(dir / "replay" / "poses.tum");  // one per IMU sample sent

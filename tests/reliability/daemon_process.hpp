@@ -3,43 +3,18 @@
 // Loopback only; the configuration helper picks free UDP ports on 127.0.0.1.
 #pragma once
 
-#include <sys/types.h>
-
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "tests/support/child_process.hpp"
+
 namespace lins::reliability {
 
-struct ChildExit {
-  bool exited = false;  ///< false: still running after the wait, or killed by a signal
-  int code = -1;        ///< exit status when `exited`
-  int signal = 0;       ///< the signal that killed it, 0 if none
-};
-
-class ChildProcess {
- public:
-  /// `stdout_fd` < 0: stdout and stderr to `log`; otherwise stdout to `stdout_fd`, stderr to
-  /// `log`. `extra_env` entries ("NAME=value") are added to the environment.
-  ChildProcess(const std::vector<std::string>& args, const std::filesystem::path& log,
-               const std::vector<std::string>& extra_env = {}, int stdout_fd = -1);
-  ~ChildProcess();
-  ChildProcess(const ChildProcess&) = delete;
-  ChildProcess& operator=(const ChildProcess&) = delete;
-
-  [[nodiscard]] bool started() const noexcept { return pid_ > 0; }
-  void signal(int sig) const;
-  /// Waits up to `timeout` for the child to end.
-  ChildExit wait(std::chrono::milliseconds timeout);
-  [[nodiscard]] bool running();
-
- private:
-  pid_t pid_ = -1;
-  bool ended_ = false;
-  ChildExit exit_;
-};
+using test::ChildExit;
+using test::ChildProcess;
 
 /// A UDP socket bound to 127.0.0.1 on a free port, collecting what the daemon sends there.
 class LoopbackUdpSocket {
