@@ -63,15 +63,26 @@ TEST(SimCli, RejectsBadArguments) {
   EXPECT_EQ(run("--scene city --seconds -1 --out /tmp/x"), 1);
   // Set-up options (issue 13): out of range or malformed values.
   const std::string c = "--scene city --seconds 1 --out /tmp/x ";
-  for (const char* bad : {"--lidar hdl32", "--extrinsic-rpy-deg 0,46,0", "--extrinsic-rpy-deg 1,2",
-                          "--extrinsic-translation 0,0,2.5", "--extrinsic-xyz -3,0,0",
+  for (const char* bad : {"--lidar hdl32",
+                          "--extrinsic-rpy-deg 0,46,0",
+                          "--extrinsic-rpy-deg 1,2",
+                          "--extrinsic-translation 0,0,2.5",
+                          "--extrinsic-xyz -3,0,0",
                           "--extrinsic-xyz 0,0,1 --extrinsic-translation 0,0,1",
-                          "--config-extrinsic-error-deg 11,0,0", "--config-extrinsic-error-m 0,1.5,0",
-                          "--config-extrinsic-error-m 0:0:0", "--imu-errors perfect",
-                          "--imu-errors realistic --no-imu-noise", "--imu-scale-error -0.1",
-                          "--imu-scale-error 6", "--imu-misalignment-deg 3", "--still -1",
-                          "--still 601", "--start-speed 0", "--start-speed 31",
-                          "--lidar-time-offset 0.021", "--lidar-time-offset -0.03",
+                          "--config-extrinsic-error-deg 11,0,0",
+                          "--config-extrinsic-error-m 0,1.5,0",
+                          "--config-extrinsic-error-m 0:0:0",
+                          "--imu-errors perfect",
+                          "--imu-errors realistic --no-imu-noise",
+                          "--imu-scale-error -0.1",
+                          "--imu-scale-error 6",
+                          "--imu-misalignment-deg 3",
+                          "--still -1",
+                          "--still 601",
+                          "--start-speed 0",
+                          "--start-speed 31",
+                          "--lidar-time-offset 0.021",
+                          "--lidar-time-offset -0.03",
                           "--world-seed x"}) {
     EXPECT_EQ(run(c + bad), 1) << bad;
   }
@@ -142,8 +153,8 @@ TEST(SimCli, StartSpeedStartsTheRecordingMidDrive) {
   // Specific force and rate from the ground truth vs the first IMU frame (bias ~0.02 m/s^2,
   // 1.5e-3 rad/s; noise 0.012 m/s^2, 3.5e-3 rad/s at 400 Hz).
   const Eigen::Vector3d acc = (gt[2].p - 2.0 * gt[1].p + gt[0].p) / (dt * dt);
-  const Eigen::Vector3d f = gt[0].q.toRotationMatrix().transpose() *
-                            (acc + Eigen::Vector3d(0.0, 0.0, 9.80665));
+  const Eigen::Vector3d f =
+      gt[0].q.toRotationMatrix().transpose() * (acc + Eigen::Vector3d(0.0, 0.0, 9.80665));
   EXPECT_GT(acc.head<2>().norm(), 0.3);  // still speeding up
   const Eigen::AngleAxisd step(gt[0].q.inverse() * gt[1].q);
   const Eigen::Vector3d omega = step.axis() * step.angle() / dt;
@@ -171,7 +182,8 @@ TEST(SimCli, StartSpeedStartsTheRecordingMidDrive) {
   const lins::Vlp16Decoder vlp({});
   lins::PacketPoints pts;
   ASSERT_TRUE(vlp.decode(lins::ByteSpan(rec.data.data(), rec.data.size()), pts).has_value());
-  EXPECT_EQ(static_cast<std::int64_t>(pts.stamp.us_past_hour), (gt[0].time / 1000) % 3'600'000'000LL);
+  EXPECT_EQ(static_cast<std::int64_t>(pts.stamp.us_past_hour),
+            (gt[0].time / 1000) % 3'600'000'000LL);
   const std::string meta = slurp(d / "meta.json");
   EXPECT_NE(meta.find("\"start_speed_mps\": 5"), std::string::npos);
   const std::string key = "\"first_speed_mps\": ";

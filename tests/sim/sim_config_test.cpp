@@ -63,11 +63,10 @@ TEST(SimConfig, CarriesTheTrueExtrinsicComposedWithTheRequestedError) {
   const Eigen::Vector3d t(c.extrinsic.translation[0], c.extrinsic.translation[1],
                           c.extrinsic.translation[2]);
   constexpr double kDeg = 3.14159265358979323846 / 180.0;
-  const Eigen::Matrix3d r_err =
-      (Eigen::AngleAxisd(1.5 * kDeg, Eigen::Vector3d::UnitZ()) *
-       Eigen::AngleAxisd(-1.0 * kDeg, Eigen::Vector3d::UnitY()) *
-       Eigen::AngleAxisd(1.0 * kDeg, Eigen::Vector3d::UnitX()))
-          .toRotationMatrix();
+  const Eigen::Matrix3d r_err = (Eigen::AngleAxisd(1.5 * kDeg, Eigen::Vector3d::UnitZ()) *
+                                 Eigen::AngleAxisd(-1.0 * kDeg, Eigen::Vector3d::UnitY()) *
+                                 Eigen::AngleAxisd(1.0 * kDeg, Eigen::Vector3d::UnitX()))
+                                    .toRotationMatrix();
   // The written (10-digit) quaternion: within 1e-9 of R_error * R_true.
   EXPECT_LT((q.toRotationMatrix() * truth.linear().transpose() - r_err).norm(), 1e-8);
   EXPECT_LT((t - truth.translation() - o.config_extrinsic_error_m).norm(), 1e-9);

@@ -142,8 +142,7 @@ TEST(SimImuErrors, DecodedFramesCarryTheDrawnScaleAndMisalignment) {
     framer.push(ByteSpan(f.bytes.data(), f.size), [&](const xsens::XbusFrame& fr) {
       const auto msg = xsens::decode_mtdata2(fr.payload);
       ASSERT_TRUE(msg.has_value());
-      const Eigen::Vector3d accel(msg->acceleration[0], msg->acceleration[1],
-                                  msg->acceleration[2]);
+      const Eigen::Vector3d accel(msg->acceleration[0], msg->acceleration[1], msg->acceleration[2]);
       const Eigen::Vector3d gyro(msg->rate_of_turn[0], msg->rate_of_turn[1], msg->rate_of_turn[2]);
       const Eigen::Vector3d fa = e.accel.matrix() * f.truth.specific_force();
       const Eigen::Vector3d fg = e.gyro.matrix() * f.truth.omega_body;

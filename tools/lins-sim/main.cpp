@@ -299,9 +299,9 @@ int main(int argc, char** argv) {
       "imu-scale-error", po::value<double>(),
       "max abs scale-factor error per axis, % [0, 5] (realistic: 0.3)")(
       "imu-misalignment-deg", po::value<double>(),
-      "max abs axis misalignment per axis pair, deg [0, 2] (realistic: 0.1)")("packet-loss",
-                                                    po::value<double>()->default_value(0.0),
-                                                    "fault: lidar packet loss probability")(
+      "max abs axis misalignment per axis pair, deg [0, 2] (realistic: 0.1)")(
+      "packet-loss", po::value<double>()->default_value(0.0),
+      "fault: lidar packet loss probability")(
       "lidar-blackout", po::value<std::vector<std::string>>()->default_value({}, ""),
       "fault: START:DURATION s without lidar packets (repeatable)")(
       "imu-gap", po::value<std::vector<std::string>>()->default_value({}, ""),

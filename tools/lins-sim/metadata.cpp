@@ -125,8 +125,9 @@ void write_imu_errors(JsonWriter& j, const SimOptions& o) {
   const ImuErrorModel m = o.imu_error_model();
   j.begin_object("errors")
       .value("mode", imu_error_mode_name(o.imu_errors))
-      .value("model", "measured = M * true + bias + white noise; bias = turn-on + random walk "
-                      "+ Gauss-Markov + drift(t) = amplitude (1 - exp(-t / drift_tau_s))")
+      .value("model",
+             "measured = M * true + bias + white noise; bias = turn-on + random walk "
+             "+ Gauss-Markov + drift(t) = amplitude (1 - exp(-t / drift_tau_s))")
       .value("scale_error_max", spec.scale_max)
       .value("misalignment_max_rad", spec.misalignment_max_rad);
   write_triad_errors(j, "accel", m.accel);
@@ -153,8 +154,9 @@ void write_extrinsic(JsonWriter& j, const SimOptions& o) {
       .array("rpy_deg", vec(o.lidar_in_imu_rpy_deg))
       .end_object()
       .begin_object("config_error")
-      .value("definition", "configured rotation = R_error * R_true (R_error = Rz Ry Rx of "
-                           "rpy_deg, IMU frame); configured translation = true + translation_m")
+      .value("definition",
+             "configured rotation = R_error * R_true (R_error = Rz Ry Rx of "
+             "rpy_deg, IMU frame); configured translation = true + translation_m")
       .array("rpy_deg", vec(o.config_extrinsic_error_rpy_deg))
       .array("translation_m", vec(o.config_extrinsic_error_m))
       .value("rotation_angle_deg",
@@ -302,8 +304,9 @@ std::string make_meta_json(const SimOptions& o, const SimSummary& s) {
       .value("min_range_m", spec.min_range_m)
       .value("max_range_m", spec.max_range_m)
       .value("time_offset_s", to_seconds(o.lidar_time_offset))
-      .value("time_offset_convention", "every lidar stamp (packet timestamp, receive time) = "
-                                       "true time + time_offset_s; geometry at the true time")
+      .value("time_offset_convention",
+             "every lidar stamp (packet timestamp, receive time) = "
+             "true time + time_offset_s; geometry at the true time")
       .value("data_packets_sent", s.lidar.data_packets_sent)
       .value("aux_packets_sent", s.lidar.aux_packets_sent)
       .value("rays_cast", s.rays)

@@ -29,8 +29,7 @@ SimWorld make_world(const WorldOptions& o) {
   if (o.still_s) w.route.style.rest_s = *o.still_s;
   const double lap = loop_length(w.route);
   const double planned_s = o.seconds + (o.start_speed_mps > 0.0 ? kStartSpeedPlanMargin_s : 0.0);
-  w.laps =
-      std::max(1, static_cast<int>(std::ceil(planned_s * w.route.style.cruise_max / lap)) + 1);
+  w.laps = std::max(1, static_cast<int>(std::ceil(planned_s * w.route.style.cruise_max / lap)) + 1);
   w.road = std::make_unique<WaveField>(road_field(o.kind, o.world_seed));
   PlanarPath path(route_waypoints(w.route, w.laps), w.route.turn_radius);
   SimRng route_rng(o.drive_seed, RngStream::kRoute);

@@ -14,9 +14,9 @@ namespace lins::sim {
 
 struct WorldOptions {
   SceneKind kind = SceneKind::kCity;
-  std::uint64_t world_seed = 1;  ///< scene layout and road elevation
-  std::uint64_t drive_seed = 1;  ///< cruise speeds and suspension motion
-  double seconds = 60.0;         ///< recording length
+  std::uint64_t world_seed = 1;   ///< scene layout and road elevation
+  std::uint64_t drive_seed = 1;   ///< cruise speeds and suspension motion
+  double seconds = 60.0;          ///< recording length
   std::optional<double> still_s;  ///< time at rest before driving off (default: the scene's)
   double start_speed_mps = 0.0;   ///< > 0: the recording starts when the vehicle first reaches it
 };

@@ -88,7 +88,7 @@ struct SimSummary {
   double closest_return_m = 0.0;      ///< after the first 20 s, the closest approach to the start
   Eigen::Vector3d first_position = Eigen::Vector3d::Zero();  ///< map frame
   double first_speed_mps = 0.0;
-  double rest_s = 0.0;             ///< at rest before driving off (plan time)
+  double rest_s = 0.0;              ///< at rest before driving off (plan time)
   double drive_start_time_s = 0.0;  ///< plan time of the first sample (> 0: started mid-drive)
   Eigen::Vector3d accel_bias0 = Eigen::Vector3d::Zero();
   Eigen::Vector3d gyro_bias0 = Eigen::Vector3d::Zero();
