@@ -31,6 +31,13 @@ PacketSummary real_packet(std::int64_t n, std::uint64_t start_us = 1'000'000'000
   return p;
 }
 
+/// Feeds packets [first, end) of the real stream; every one must be accepted.
+void expect_real_accepted(LidarStreamIntegrity& g, std::int64_t first, std::int64_t end) {
+  for (std::int64_t n = first; n < end; ++n) {
+    ASSERT_EQ(g.check(real_packet(n)), IntegrityVerdict::kAccepted) << "packet " << n;
+  }
+}
+
 std::uint32_t lcg(std::uint32_t& state) {
   state = state * 1664525U + 1013904223U;
   return state >> 8;
@@ -59,11 +66,9 @@ TEST(LidarStreamIntegrity, RealStreamWithLossReorderAndRolloverPasses) {
 
 TEST(LidarStreamIntegrity, BlackoutWithTheReceiveClockPasses) {
   LidarStreamIntegrity g;
-  for (std::int64_t n = 0; n < 200; ++n) ASSERT_EQ(g.check(real_packet(n)), IntegrityVerdict::kAccepted);
+  expect_real_accepted(g, 0, 200);
   // 2 s without packets (about 1507 periods): sensor and receive clocks both moved on.
-  for (std::int64_t n = 1707; n < 1900; ++n) {
-    ASSERT_EQ(g.check(real_packet(n)), IntegrityVerdict::kAccepted) << n;
-  }
+  expect_real_accepted(g, 1707, 1900);
   EXPECT_EQ(g.stats().rejected(), 0U);
 }
 
@@ -99,32 +104,28 @@ TEST(LidarStreamIntegrity, ForgedPacketsInterleavedWithTheStreamAreRejected) {
 
 TEST(LidarStreamIntegrity, SinglePacketFromThePastIsRejectedAndTheStreamGoesOn) {
   LidarStreamIntegrity g;
-  for (std::int64_t n = 0; n < 100; ++n) ASSERT_EQ(g.check(real_packet(n)), IntegrityVerdict::kAccepted);
+  expect_real_accepted(g, 0, 100);
   PacketSummary old = real_packet(40);  // 60 periods back, received now
   old.receive_time = real_packet(99).receive_time + 1000;
   EXPECT_EQ(g.check(old), IntegrityVerdict::kRejectedBackwards);
-  for (std::int64_t n = 100; n < 200; ++n) {
-    ASSERT_EQ(g.check(real_packet(n)), IntegrityVerdict::kAccepted) << n;
-  }
+  expect_real_accepted(g, 100, 200);
   EXPECT_EQ(g.stats().rejected_backwards, 1U);
 }
 
 TEST(LidarStreamIntegrity, AzimuthJumpingBackAndForthIsASecondStream) {
   LidarStreamIntegrity g;
-  for (std::int64_t n = 0; n < 100; ++n) ASSERT_EQ(g.check(real_packet(n)), IntegrityVerdict::kAccepted);
+  expect_real_accepted(g, 0, 100);
   // On the grid and in time, but its azimuth is 90 deg behind the rotation: another stream.
   PacketSummary other = real_packet(100);
   other.azimuth_cdeg = static_cast<std::uint16_t>((other.azimuth_cdeg + 27000) % 36000);
   EXPECT_EQ(g.check(other), IntegrityVerdict::kRejectedInterleaved);
-  for (std::int64_t n = 100; n < 200; ++n) {
-    ASSERT_EQ(g.check(real_packet(n)), IntegrityVerdict::kAccepted) << n;
-  }
+  expect_real_accepted(g, 100, 200);
   EXPECT_EQ(g.stats().rejected_interleaved, 1U);
 }
 
 TEST(LidarStreamIntegrity, PacketStampedAheadOfTheReceiveClockIsRejected) {
   LidarStreamIntegrity g;
-  for (std::int64_t n = 0; n < 100; ++n) ASSERT_EQ(g.check(real_packet(n)), IntegrityVerdict::kAccepted);
+  expect_real_accepted(g, 0, 100);
   PacketSummary ahead = real_packet(400);  // 0.4 s ahead, on the grid and azimuth, received now
   ahead.receive_time = real_packet(99).receive_time + 1000;
   EXPECT_EQ(g.check(ahead), IntegrityVerdict::kRejectedInterleaved);
@@ -146,7 +147,7 @@ TEST(LidarStreamIntegrity, InGridFloodBeyondThePhysicalRateIsRejected) {
 
 TEST(LidarStreamIntegrity, ClockStepIsFollowedAfterAShortRun) {
   LidarStreamIntegrity g;
-  for (std::int64_t n = 0; n < 200; ++n) ASSERT_EQ(g.check(real_packet(n)), IntegrityVerdict::kAccepted);
+  expect_real_accepted(g, 0, 200);
   // The sensor clock steps back by 0.5 s (GPS lock lost) and runs on from there.
   std::uint64_t rejected_after_step = 0;
   for (std::int64_t n = 200; n < 400; ++n) {
