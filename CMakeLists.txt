@@ -63,7 +63,7 @@ add_library(lins_common INTERFACE)
 target_link_libraries(lins_common INTERFACE lins_options)
 
 # Layers, in dependency order. Each subdirectory defines its own library target.
-foreach(dir drivers src/core src/io src/estimator src/mapping src/fusion src/pipeline src/app tools)
+foreach(dir drivers src/core src/io src/frontend src/estimator src/mapping src/fusion src/pipeline src/app tools)
   if(EXISTS "${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
   endif()

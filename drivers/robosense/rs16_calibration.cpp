@@ -22,9 +22,9 @@ Rs16Calibration::Rs16Calibration() noexcept : angle_deg_(rs16::kNominalVerticalD
   update_derived();
 }
 
-Rs16Calibration Rs16Calibration::from_config(const LidarConfig& config) {
+Rs16Calibration Rs16Calibration::from_options(std::span<const double> deg,
+                                              double distance_resolution_m) {
   Rs16Calibration cal;
-  const auto& deg = config.vertical_angles_deg;
   if (!deg.empty()) {
     if (deg.size() != rs16::kChannels) {
       throw std::invalid_argument("lidar.vertical_angles_deg: RS-16 needs 16 angles, got " +
@@ -35,9 +35,9 @@ Rs16Calibration Rs16Calibration::from_config(const LidarConfig& config) {
       throw std::invalid_argument("lidar.vertical_angles_deg: angles must be within +-90 deg");
     }
   }
-  if (!cal.set_distance_resolution(config.rs16_distance_resolution)) {
+  if (!cal.set_distance_resolution(distance_resolution_m)) {
     throw std::invalid_argument("lidar.rs16_distance_resolution must be 0.005 or 0.01, got " +
-                                std::to_string(config.rs16_distance_resolution));
+                                std::to_string(distance_resolution_m));
   }
   return cal;
 }

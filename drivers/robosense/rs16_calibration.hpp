@@ -6,12 +6,12 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "drivers/robosense/rs16_difop.hpp"
 #include "drivers/robosense/rs16_layout.hpp"
 #include "drivers/robosense/rs16_timing.hpp"
 #include "lins/common/lidar_types.hpp"
-#include "lins/core/config.hpp"
 
 namespace lins {
 
@@ -29,8 +29,11 @@ class Rs16Calibration {
   Rs16Calibration() noexcept;
 
   /// Start-up: angles from `vertical_angles_deg` (16 values, packet order; empty = nominal) and
-  /// `rs16_distance_resolution` (0.005 or 0.01). Throws std::invalid_argument on bad values.
-  static Rs16Calibration from_config(const LidarConfig& config);
+  /// `distance_resolution_m` (0.005 or 0.01). Throws std::invalid_argument on bad values, naming
+  /// the configuration keys they come from (lidar.vertical_angles_deg,
+  /// lidar.rs16_distance_resolution).
+  static Rs16Calibration from_options(std::span<const double> vertical_angles_deg,
+                                      double distance_resolution_m);
 
   /// Takes rpm (0 -> 600), the return mode (if byte 300 is 0x00/0x01/0x02) and the angle table
   /// (if valid; otherwise the current angles stay).

@@ -160,13 +160,6 @@ void reset_output(PacketPoints& out, const Rs16Calibration& cal, const Rs16Decod
 
 }  // namespace
 
-Rs16DecodeOptions rs16_decode_options(const LidarConfig& config) noexcept {
-  Rs16DecodeOptions o;
-  o.min_range_m = config.min_range;
-  o.max_range_m = config.max_range;
-  return o;
-}
-
 Expected<Rs16MsopResult, Rs16Error> decode_rs16_msop(ByteSpan p, const Rs16Calibration& cal,
                                                      const Rs16DecodeOptions& opt,
                                                      PacketPoints& out) noexcept {

@@ -11,7 +11,6 @@
 #include "lins/common/bytes.hpp"
 #include "lins/common/expected.hpp"
 #include "lins/common/lidar_types.hpp"
-#include "lins/core/config.hpp"
 
 namespace lins {
 
@@ -22,9 +21,6 @@ struct Rs16DecodeOptions {
   /// Block-to-block azimuth steps above this (a restricted FOV) use the nominal step (§2.7).
   std::uint16_t fov_gap_cdeg = 100;
 };
-
-/// Range limits from lidar.min_range / lidar.max_range; standard timing.
-[[nodiscard]] Rs16DecodeOptions rs16_decode_options(const LidarConfig& config) noexcept;
 
 struct Rs16MsopResult {
   float temperature_c = 0.F;

@@ -4,10 +4,10 @@
 
 namespace lins {
 
-Rs16Decoder::Rs16Decoder(const LidarConfig& config, Rs16Timing timing)
-    : calibration_(Rs16Calibration::from_config(config)), options_(rs16_decode_options(config)) {
-  options_.timing = timing;
-}
+Rs16Decoder::Rs16Decoder(const Rs16DecoderOptions& options)
+    : calibration_(Rs16Calibration::from_options(options.vertical_angles_deg,
+                                                 options.distance_resolution_m)),
+      options_(options.decode) {}
 
 void Rs16Decoder::count_error(Rs16Error e) noexcept {
   switch (e) {

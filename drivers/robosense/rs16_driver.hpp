@@ -4,11 +4,11 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "drivers/robosense/rs16_calibration.hpp"
 #include "drivers/robosense/rs16_decoder.hpp"
 #include "drivers/robosense/rs16_difop.hpp"
-#include "lins/core/config.hpp"
 
 namespace lins {
 
@@ -30,10 +30,17 @@ struct Rs16Stats {
   std::uint64_t calibration_changes = 0;  ///< times the angle table changed (geometry() changed)
 };
 
+/// What the RS-16 decoder is configured with (the front end fills it from lidar.*).
+struct Rs16DecoderOptions {
+  Rs16DecodeOptions decode;                  ///< range limits and timing
+  std::vector<double> vertical_angles_deg;   ///< fallback table (packet order); empty = nominal
+  double distance_resolution_m = 0.005;      ///< m per LSB: 0.005 or 0.01
+};
+
 class Rs16Decoder {
  public:
-  /// Throws std::invalid_argument for a bad lidar.vertical_angles_deg / rs16_distance_resolution.
-  explicit Rs16Decoder(const LidarConfig& config, Rs16Timing timing = Rs16Timing::kStandard);
+  /// Throws std::invalid_argument for bad vertical angles or distance resolution.
+  explicit Rs16Decoder(const Rs16DecoderOptions& options);
 
   /// Decodes one MSOP payload (port 6699) into `out` and updates the counters.
   [[nodiscard]] Expected<Rs16MsopResult, Rs16Error> decode_msop(ByteSpan payload,

@@ -5,10 +5,10 @@ set(LINSD_FULL_PIPELINE OFF)
 if(TARGET lins_io AND TARGET lins_estimator AND TARGET lins_mapping AND TARGET lins_fusion
    AND TARGET lins_velodyne AND TARGET lins_robosense AND TARGET lins_xsens)
   set(LINSD_FULL_PIPELINE ON)
-  list(APPEND lins_app_sources sensor_frontends.cpp processing_chain.cpp run_stats.cpp
+  list(APPEND lins_app_sources processing_chain.cpp run_stats.cpp
        run_outputs.cpp replay_sources.cpp replay_driver.cpp threaded_pipeline.cpp live_runner.cpp
        sensor_watch.cpp)
-  list(APPEND lins_app_libs lins_io lins_estimator lins_mapping lins_fusion lins_velodyne
+  list(APPEND lins_app_libs lins_frontend lins_io lins_estimator lins_mapping lins_fusion lins_velodyne
        lins_robosense lins_xsens)
 endif()
 

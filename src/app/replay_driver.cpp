@@ -12,7 +12,8 @@
 #include "replay_sources.hpp"
 #include "run_outputs.hpp"
 #include "run_stats.hpp"
-#include "sensor_frontends.hpp"
+#include "lins/frontend/imu_front_end.hpp"
+#include "lins/frontend/lidar_front_end.hpp"
 #include "threaded_pipeline.hpp"
 
 namespace lins::app {
@@ -88,7 +89,7 @@ class DeterministicReplay {
   void deliver_lidar() {
     const io::SourceRecord& r = lidar_.record();
     progress_.update(r.receive_time, out_.stats.scans());
-    if (auto scan = lidar_fe_.process(r)) pending_.push_back(*scan);
+    for (auto scan = lidar_fe_.process(r); scan; scan = lidar_fe_.poll()) pending_.push_back(*scan);
     lidar_.consume();
     // Never hold every scan buffer waiting for IMU data (IMU log shorter or offset).
     while (pending_.size() + 1 >= lidar_fe_.assembler_pool_size()) process_front_scan();

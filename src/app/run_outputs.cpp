@@ -145,6 +145,8 @@ void add_frontend_counters(RunStats& s, const LidarFrontEnd& lidar, const ImuFro
   s.set_counter("imu.no_inertial_data", i.no_inertial_data);
   s.set_counter("imu.rejected_nonfinite", i.rejected_nonfinite);
   s.set_counter("imu.rejected_out_of_range", i.rejected_out_of_range);
+  s.set_counter("imu.lost_messages", imu.extractor().lost_messages);
+  s.set_counter("imu.counter_repeats", imu.extractor().counter_repeats);
   s.set_counter("xbus.bad_checksums", imu.framer().bad_checksums);
   s.set_counter("xbus.resyncs", imu.framer().resyncs);
   s.set_counter("xbus.garbage_bytes", imu.framer().garbage_bytes);

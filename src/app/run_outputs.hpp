@@ -12,7 +12,8 @@
 #include "lins/pipeline/pose_publisher.hpp"
 #include "processing_chain.hpp"
 #include "run_stats.hpp"
-#include "sensor_frontends.hpp"
+#include "lins/frontend/imu_front_end.hpp"
+#include "lins/frontend/lidar_front_end.hpp"
 
 namespace lins::app {
 

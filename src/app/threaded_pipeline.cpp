@@ -7,7 +7,8 @@
 #include <optional>
 #include <thread>
 
-#include "sensor_frontends.hpp"
+#include "lins/frontend/imu_front_end.hpp"
+#include "lins/frontend/lidar_front_end.hpp"
 #include "sensor_watch.hpp"
 
 namespace lins::app {
@@ -135,7 +136,7 @@ class Pipeline {
       if (st == io::ReadStatus::kEndOfStream) break;
       if (st != io::ReadStatus::kOk) continue;
       pacer_.wait_until_due(r.receive_time);
-      if (auto scan = lidar_fe_.process(r)) hand_over(*scan);
+      for (auto scan = lidar_fe_.process(r); scan; scan = lidar_fe_.poll()) hand_over(*scan);
     }
     while (auto scan = lidar_fe_.flush()) hand_over(*scan);  // the reorder window holds two
     lidar_done_.store(true, std::memory_order_release);

@@ -11,9 +11,10 @@
 namespace lins::config {
 namespace {
 
-constexpr std::array kLidarModels{EnumName{"vlp16", static_cast<int>(LidarModel::kVlp16)},
-                                  EnumName{"vlp16_hires", static_cast<int>(LidarModel::kVlp16HiRes)},
-                                  EnumName{"rs16", static_cast<int>(LidarModel::kRs16)}};
+constexpr EnumName model_choice(LidarModel m) { return {to_string(m), static_cast<int>(m)}; }
+constexpr std::array kLidarModels{model_choice(LidarModel::kVlp16),
+                                  model_choice(LidarModel::kVlp16HiRes),
+                                  model_choice(LidarModel::kRs16)};
 constexpr std::array kOutputFormats{EnumName{"linsd", 0}, EnumName{"mavlink", 1}};
 
 std::string check_resolution(double& v) {

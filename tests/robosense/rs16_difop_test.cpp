@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <vector>
 
 #include "drivers/robosense/rs16_calibration.hpp"
 #include "drivers/robosense/rs16_encoder.hpp"
@@ -174,10 +175,7 @@ TEST(RobosenseCalibration, ValidDifopReplacesAnglesAndRings) {
 }
 
 TEST(RobosenseCalibration, UnflashedDifopFallsBackToConfigAngles) {
-  LidarConfig config;
-  config.model = LidarModel::kRs16;
-  config.vertical_angles_deg.assign(kCalibratedDeg.begin(), kCalibratedDeg.end());
-  Rs16Calibration cal = Rs16Calibration::from_config(config);
+  Rs16Calibration cal = Rs16Calibration::from_options(kCalibratedDeg, 0.005);
   EXPECT_EQ(cal.source(), Rs16CalibrationSource::kConfig);
   auto p = encode_rs16_difop(Rs16DifopSpec{});
   std::fill_n(p.begin() + rs16::kDifopVerticalAngles, 48, 0xFF);
@@ -191,7 +189,7 @@ TEST(RobosenseCalibration, UnflashedDifopFallsBackToConfigAngles) {
 }
 
 TEST(RobosenseCalibration, UnflashedDifopWithoutConfigKeepsNominal) {
-  Rs16Calibration cal = Rs16Calibration::from_config(LidarConfig{});
+  Rs16Calibration cal = Rs16Calibration::from_options({}, 0.005);
   auto p = encode_rs16_difop(Rs16DifopSpec{});
   std::fill_n(p.begin() + rs16::kDifopVerticalAngles, 48, 0x00);
   EXPECT_FALSE(cal.apply_difop(decode_ok(p)).angles);
@@ -202,17 +200,14 @@ TEST(RobosenseCalibration, UnflashedDifopWithoutConfigKeepsNominal) {
 }
 
 TEST(RobosenseCalibration, ConfigIsValidatedAtStartUp) {
-  LidarConfig config;
-  config.vertical_angles_deg = {1.0, 2.0};
-  EXPECT_THROW((void)Rs16Calibration::from_config(config), std::invalid_argument);
-  config.vertical_angles_deg.assign(16, 0.0);
-  config.vertical_angles_deg[3] = 95.0;
-  EXPECT_THROW((void)Rs16Calibration::from_config(config), std::invalid_argument);
-  config.vertical_angles_deg.clear();
-  config.rs16_distance_resolution = 0.0025;  // Helios resolution, not RS-16
-  EXPECT_THROW((void)Rs16Calibration::from_config(config), std::invalid_argument);
-  config.rs16_distance_resolution = 0.01;
-  EXPECT_DOUBLE_EQ(Rs16Calibration::from_config(config).distance_resolution_m(), 0.01);
+  std::vector<double> angles = {1.0, 2.0};
+  EXPECT_THROW((void)Rs16Calibration::from_options(angles, 0.005), std::invalid_argument);
+  angles.assign(16, 0.0);
+  angles[3] = 95.0;
+  EXPECT_THROW((void)Rs16Calibration::from_options(angles, 0.005), std::invalid_argument);
+  // 0.0025 m is the Helios resolution, not the RS-16's.
+  EXPECT_THROW((void)Rs16Calibration::from_options({}, 0.0025), std::invalid_argument);
+  EXPECT_DOUBLE_EQ(Rs16Calibration::from_options({}, 0.01).distance_resolution_m(), 0.01);
 }
 
 }  // namespace

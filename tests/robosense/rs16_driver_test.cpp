@@ -14,9 +14,7 @@ namespace {
 constexpr TimeNs kStamp = 1'600'000'000LL * kNsPerSec;
 
 TEST(RobosenseDriver, CountsEveryOutcome) {
-  LidarConfig config;
-  config.model = LidarModel::kRs16;
-  Rs16Decoder dec(config);
+  Rs16Decoder dec(Rs16DecoderOptions{});
   PacketPoints out;
   const auto good = encode_rs16_msop(test::rs16_spinning_spec(kStamp, 0, 40));
 
@@ -62,9 +60,9 @@ TEST(RobosenseDriver, CountsEveryOutcome) {
 }
 
 TEST(RobosenseDriver, RejectsBadConfigAtStartUp) {
-  LidarConfig config;
-  config.vertical_angles_deg = {0.0};
-  EXPECT_THROW(Rs16Decoder{config}, std::invalid_argument);
+  Rs16DecoderOptions options;
+  options.vertical_angles_deg = {0.0};
+  EXPECT_THROW(Rs16Decoder{options}, std::invalid_argument);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <numbers>
+#include <vector>
 
 #include "drivers/robosense/rs16_decoder.hpp"
 #include "drivers/robosense/rs16_encoder.hpp"
@@ -257,15 +258,13 @@ TEST(RobosenseMsop, LastReturnModeFlagsPoints) {
 }
 
 TEST(RobosenseMsop, MsopBeforeDifopDecodesWithFallback) {
-  LidarConfig config;
-  config.model = LidarModel::kRs16;
-  config.vertical_angles_deg = {-14.9994, -12.9766, -10.9894, -8.9750, -6.9734, -4.9900,
+  const std::vector<double> fallback_deg = {-14.9994, -12.9766, -10.9894, -8.9750, -6.9734, -4.9900,
                                 -2.9946,  -0.9918,  14.9860,  12.9630, 10.9756, 8.9960,
                                 6.9945,   5.0113,   2.9803,   1.0133};
-  Rs16Calibration cal = Rs16Calibration::from_config(config);
+  Rs16Calibration cal = Rs16Calibration::from_options(fallback_deg, 0.005);
   const auto packet = encode_rs16_msop(test::rs16_spinning_spec(kStamp, 0, 40));
   PacketPoints out;
-  auto res = decode_rs16_msop(packet, cal, rs16_decode_options(config), out);
+  auto res = decode_rs16_msop(packet, cal, Rs16DecodeOptions{}, out);
   ASSERT_TRUE(res.has_value());
   EXPECT_FALSE(res->calibration_from_difop);
   EXPECT_FALSE(res->difop_seen);
@@ -278,7 +277,7 @@ TEST(RobosenseMsop, MsopBeforeDifopDecodesWithFallback) {
   Rs16DifopSpec difop;
   difop.vertical_angles_deg[0] = -14.5;
   ASSERT_TRUE(cal.apply_difop(decode_rs16_difop(encode_rs16_difop(difop)).value()).angles);
-  res = decode_rs16_msop(packet, cal, rs16_decode_options(config), out);
+  res = decode_rs16_msop(packet, cal, Rs16DecodeOptions{}, out);
   ASSERT_TRUE(res.has_value());
   EXPECT_TRUE(res->calibration_from_difop);
   EXPECT_EQ(res->calibration_source, Rs16CalibrationSource::kDifop);

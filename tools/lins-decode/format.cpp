@@ -14,18 +14,6 @@ std::string format_seconds(TimeNs t) {
   return buf;
 }
 
-const char* model_name(LidarModel m) noexcept {
-  switch (m) {
-    case LidarModel::kVlp16:
-      return "vlp16";
-    case LidarModel::kVlp16HiRes:
-      return "vlp16_hires";
-    case LidarModel::kRs16:
-      return "rs16";
-  }
-  return "unknown";
-}
-
 const char* return_mode_name(ReturnMode m) noexcept {
   switch (m) {
     case ReturnMode::kStrongest:

@@ -12,7 +12,6 @@ namespace lins::tools {
 /// Exact decimal seconds of a nanosecond time ("1700000000.123456789"), no float rounding.
 std::string format_seconds(TimeNs t);
 
-const char* model_name(LidarModel m) noexcept;
 const char* return_mode_name(ReturnMode m) noexcept;
 
 }  // namespace lins::tools

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "drivers/xsens/imu_sample_extractor.hpp"
 #include "drivers/xsens/mtdata2_decoder.hpp"
 #include "drivers/xsens/xbus_framer.hpp"
 #include "format.hpp"
@@ -24,9 +25,9 @@ struct ImuCounts {
   std::uint64_t other = 0;
   std::uint64_t decode_errors = 0;
   std::uint64_t counter_gaps = 0;      ///< PacketCounter jumps (messages in between lost)
-  std::uint64_t missing_messages = 0;  ///< sum of the jumps
+  std::uint64_t missing_messages = 0;  ///< sum of the forward jumps
   bool have_counter = false;
-  std::uint16_t last_counter = 0;
+  xsens::PacketCounterUnwrapper counter;  ///< the daemon's unwrapping rule (half range)
   bool have_stf = false;
   std::uint32_t last_stf = 0;
   std::vector<std::uint32_t> stf_steps;  ///< consecutive SampleTimeFine steps (ticks, 10 kHz)
@@ -92,15 +93,13 @@ class ImuPrinter {
 
 void track(ImuCounts& c, const MtData2Message& m) {
   if (m.has(MtData2Field::kPacketCounter)) {
-    if (c.have_counter) {
-      const auto step = static_cast<std::uint16_t>(m.packet_counter - c.last_counter);
-      if (step != 1) {
-        ++c.counter_gaps;
-        c.missing_messages += static_cast<std::uint16_t>(step - 1);
-      }
+    (void)c.counter.unwrap(m.packet_counter);
+    const std::int64_t step = c.counter.last_step();
+    if (c.have_counter && step != 1) {
+      ++c.counter_gaps;
+      if (step > 1) c.missing_messages += static_cast<std::uint64_t>(step - 1);
     }
     c.have_counter = true;
-    c.last_counter = m.packet_counter;
   }
   if (m.has(MtData2Field::kSampleTimeFine)) {
     if (c.have_stf) c.stf_steps.push_back(m.sample_time_fine - c.last_stf);

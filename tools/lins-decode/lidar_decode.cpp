@@ -120,7 +120,7 @@ void print_summary(std::ostream& err, const io::PcapSource& src, const LidarPack
   }
   err << "  drops: " << s.filtered << " datagrams filtered (port/source/non-UDP), " << s.truncated
       << " truncated, " << s.fragments << " IP fragments, " << s.malformed << " malformed\n"
-      << "  model: " << model_name(dec.model()) << " (configured)";
+      << "  model: " << to_string(dec.model()) << " (configured)";
   if (c.product_id) {
     char id[8];
     std::snprintf(id, sizeof id, "0x%02X", *c.product_id);

@@ -1,5 +1,5 @@
-// The lidar side of lins-decode: one decoder front for VLP-16 / Hi-Res and RS-16 packets
-// (data + position/DIFOP), keeping the counters the summary prints.
+// The lidar side of lins-decode: the daemon's LidarDriver (lins/frontend) and port rule,
+// keeping the counters the summary prints.
 #pragma once
 
 #include <cstdint>
@@ -8,10 +8,9 @@
 #include <optional>
 #include <utility>
 
-#include "drivers/robosense/rs16_driver.hpp"
-#include "drivers/velodyne/vlp16_decoder.hpp"
 #include "lins/common/lidar_types.hpp"
 #include "lins/core/config.hpp"
+#include "lins/frontend/lidar_driver.hpp"
 #include "lins/io/source.hpp"
 
 namespace lins::tools {
@@ -37,7 +36,7 @@ class LidarPacketDecoder {
   /// datagrams to any other port are only counted (per port).
   Kind decode(const io::SourceRecord& rec, PacketPoints& out);
 
-  [[nodiscard]] LidarGeometry geometry() const noexcept;
+  [[nodiscard]] LidarGeometry geometry() const noexcept { return driver_->geometry(); }
   [[nodiscard]] const LidarDecodeCounts& counts() const noexcept { return counts_; }
   [[nodiscard]] LidarModel model() const noexcept { return config_.model; }
   [[nodiscard]] std::pair<std::uint16_t, std::uint16_t> ports() const noexcept {
@@ -45,13 +44,8 @@ class LidarPacketDecoder {
   }
 
  private:
-  Kind decode_velodyne(const io::SourceRecord& rec, PacketPoints& out);
-  Kind decode_robosense(const io::SourceRecord& rec, PacketPoints& out);
-  void count_points(const PacketPoints& out);
-
   LidarConfig config_;
-  std::optional<Vlp16Decoder> vlp16_;
-  std::optional<Rs16Decoder> rs16_;
+  std::unique_ptr<LidarDriver> driver_;
   LidarDecodeCounts counts_;
 };
 

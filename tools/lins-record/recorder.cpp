@@ -9,6 +9,7 @@
 #include <thread>
 #include <vector>
 
+#include "lins/frontend/lidar_driver.hpp"
 #include "lins/io/log.hpp"
 #include "lins/io/pcap_writer.hpp"
 #include "lins/io/serial_source.hpp"
@@ -44,12 +45,37 @@ struct PcapSink {
   explicit PcapSink(const std::filesystem::path& p) : writer(p) {}
 };
 
+// What the recorded datagrams decode as with the configured lidar.model (the daemon's driver and
+// port rule): a recording made with the wrong model or ports is obvious in the summary, not
+// only when it is replayed. One per receive thread (each with its own driver and buffer).
+struct LidarCensus {
+  explicit LidarCensus(const LidarConfig& c) : config(c), driver(make_lidar_driver(c)) {}
+  void add(const io::SourceRecord& rec) {
+    switch (classify_lidar_port(config, rec.dst_port)) {
+      case LidarPort::kData:
+        ++(driver->decode(rec.data, *points) ? data : rejected);
+        break;
+      case LidarPort::kAux:
+        ++(driver->process_aux(rec.data) ? aux : rejected);
+        break;
+      case LidarPort::kOther:
+        break;
+    }
+  }
+  LidarConfig config;
+  std::unique_ptr<LidarDriver> driver;
+  std::unique_ptr<PacketPoints> points = std::make_unique<PacketPoints>();
+  std::uint64_t data = 0;
+  std::uint64_t aux = 0;
+  std::uint64_t rejected = 0;
+};
+
 bool expired(std::chrono::steady_clock::time_point end) {
   return end != std::chrono::steady_clock::time_point{} && std::chrono::steady_clock::now() >= end;
 }
 
-void udp_loop(io::UdpSource& src, PcapSink& sink, const std::atomic<bool>& stop,
-              std::chrono::steady_clock::time_point end) {
+void udp_loop(io::UdpSource& src, PcapSink& sink, LidarCensus& census,
+              const std::atomic<bool>& stop, std::chrono::steady_clock::time_point end) {
   io::SourceRecord rec;
   auto next_flush = std::chrono::steady_clock::now() + kFlushEvery;
   while (!stop.load(std::memory_order_relaxed) && !expired(end)) {
@@ -58,6 +84,7 @@ void udp_loop(io::UdpSource& src, PcapSink& sink, const std::atomic<bool>& stop,
       const std::lock_guard lock(sink.mutex);
       sink.writer.write_udp(rec.receive_time, rec.src_ip, rec.src_port, rec.dst_ip, rec.dst_port,
                             rec.data);
+      census.add(rec);
     }
     if (std::chrono::steady_clock::now() >= next_flush) {
       const std::lock_guard lock(sink.mutex);
@@ -96,6 +123,7 @@ void print_source(std::ostream& err, const io::Source& s) {
 int record(const Config& config, const RecordOptions& options, const std::atomic<bool>& stop,
            std::ostream& err) {
   std::vector<std::unique_ptr<io::UdpSource>> udp;
+  std::vector<std::unique_ptr<LidarCensus>> census;
   std::unique_ptr<PcapSink> pcap;
   if (options.pcap) {
     udp.push_back(std::make_unique<io::UdpSource>(udp_options(config.lidar, config.lidar.port)));
@@ -103,6 +131,8 @@ int record(const Config& config, const RecordOptions& options, const std::atomic
       udp.push_back(
           std::make_unique<io::UdpSource>(udp_options(config.lidar, config.lidar.aux_port)));
     }
+    for (std::size_t i = 0; i < udp.size(); ++i)
+      census.push_back(std::make_unique<LidarCensus>(config.lidar));
     pcap = std::make_unique<PcapSink>(*options.pcap);
   }
   std::unique_ptr<io::SerialSource> serial;
@@ -123,8 +153,10 @@ int record(const Config& config, const RecordOptions& options, const std::atomic
                        options.pcap ? " lidar to " + options.pcap->string() : "",
                        options.xlog ? " imu to " + options.xlog->string() : "");
   std::vector<std::thread> threads;
-  for (auto& u : udp)
-    threads.emplace_back(udp_loop, std::ref(*u), std::ref(*pcap), std::cref(stop), end);
+  for (std::size_t i = 0; i < udp.size(); ++i) {
+    threads.emplace_back(udp_loop, std::ref(*udp[i]), std::ref(*pcap), std::ref(*census[i]),
+                         std::cref(stop), end);
+  }
   if (serial)
     threads.emplace_back(serial_loop, std::ref(*serial), std::ref(*xlog), std::cref(stop), end);
   for (auto& t : threads) t.join();
@@ -138,6 +170,15 @@ int record(const Config& config, const RecordOptions& options, const std::atomic
   if (pcap) {
     err << "  pcap " << options.pcap->string() << ": " << pcap->writer.records() << " records, "
         << pcap->writer.write_errors() << " write errors\n";
+    std::uint64_t data = 0, aux = 0, rejected = 0;
+    for (const auto& c : census) {
+      data += c->data;
+      aux += c->aux;
+      rejected += c->rejected;
+    }
+    err << "  as " << to_string(config.lidar.model) << ": " << data << " data packets, " << aux
+        << " position/DIFOP, " << rejected << " rejected by the decoder"
+        << (rejected > 0 && data == 0 ? " (wrong lidar.model?)" : "") << "\n";
   }
   if (serial) print_source(err, *serial);
   if (xlog) {

@@ -169,18 +169,6 @@ void write_extrinsic(JsonWriter& j, const SimOptions& o) {
 
 }  // namespace
 
-std::string lidar_model_name(LidarModel m) {
-  switch (m) {
-    case LidarModel::kVlp16:
-      return "vlp16";
-    case LidarModel::kVlp16HiRes:
-      return "vlp16_hires";
-    case LidarModel::kRs16:
-      return "rs16";
-  }
-  return "vlp16";
-}
-
 std::string ipv4_string(std::uint32_t ip) {
   char buf[20];
   std::snprintf(buf, sizeof buf, "%u.%u.%u.%u", ip >> 24U, (ip >> 16U) & 0xFFU, (ip >> 8U) & 0xFFU,
@@ -207,7 +195,7 @@ std::string config_yaml(const SimOptions& o, const ConfigIo& io) {
   const auto q = quat_xyzw(ext);
   const Eigen::Vector3d t = ext.translation();
   std::string y = io.header;
-  y += "lidar:\n  model: " + lidar_model_name(spec.model) + "\n";
+  y += "lidar:\n  model: " + std::string(to_string(spec.model)) + "\n";
   y += "  port: " + std::to_string(io.data_port) + "\n";
   y += "  aux_port: " + std::to_string(io.aux_port) + "\n";
   y += "  sensor_address: \"" + io.sensor_address + "\"\n";
@@ -290,7 +278,7 @@ std::string make_meta_json(const SimOptions& o, const SimSummary& s) {
       .value("closest_return_to_start_m", s.closest_return_m)
       .end_object();
   j.begin_object("lidar")
-      .value("model", lidar_model_name(spec.model))
+      .value("model", to_string(spec.model))
       .value("return_mode", spec.dual ? "dual" : "strongest")
       .value("rpm", spec.rpm)
       .value("packet_period_ns", static_cast<std::int64_t>(spec.packet_period_ns()))

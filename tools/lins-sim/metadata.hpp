@@ -24,8 +24,6 @@ void write_metadata(const std::filesystem::path& dir, const SimOptions& options,
 /// Writes `text` to `path`; throws std::runtime_error naming it on failure.
 void write_text_file(const std::filesystem::path& path, const std::string& text);
 
-/// "vlp16" | "vlp16_hires" | "rs16".
-[[nodiscard]] std::string lidar_model_name(LidarModel m);
 /// "a.b.c.d" of a host-order address.
 [[nodiscard]] std::string ipv4_string(std::uint32_t ip);
 

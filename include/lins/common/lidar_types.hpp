@@ -11,6 +11,19 @@ namespace lins {
 enum class LidarModel : std::uint8_t { kVlp16, kVlp16HiRes, kRs16 };
 enum class ReturnMode : std::uint8_t { kStrongest, kLast, kDual, kUnknown };
 
+/// The one name of each model: lidar.model's values, the tools' summaries, lins-sim's metadata.
+[[nodiscard]] constexpr const char* to_string(LidarModel m) noexcept {
+  switch (m) {
+    case LidarModel::kVlp16:
+      return "vlp16";
+    case LidarModel::kVlp16HiRes:
+      return "vlp16_hires";
+    case LidarModel::kRs16:
+      return "rs16";
+  }
+  return "unknown";
+}
+
 /// Return-type flags of a point (dual mode may tag a point as both).
 inline constexpr std::uint8_t kReturnStrongest = 0x1;
 inline constexpr std::uint8_t kReturnLast = 0x2;
