@@ -7,7 +7,7 @@
 namespace lins {
 namespace {
 
-TEST(core_clock_offset, TracksTheLowerEnvelope) {
+TEST(ClockOffsetEstimator, TracksTheLowerEnvelope) {
   ClockOffsetEstimator e;
   const TimeNs offset = 5 * kNsPerSec;
   for (int i = 0; i < 4000; ++i) {
@@ -19,7 +19,7 @@ TEST(core_clock_offset, TracksTheLowerEnvelope) {
   EXPECT_NEAR(e.drift(), 0.0, 1e-9);
 }
 
-TEST(core_clock_offset, EstimatesDrift) {
+TEST(ClockOffsetEstimator, EstimatesDrift) {
   ClockOffsetEstimator e;
   for (int i = 0; i < 8000; ++i) {
     const TimeNs device = i * 2'500'000LL;
@@ -31,7 +31,7 @@ TEST(core_clock_offset, EstimatesDrift) {
   EXPECT_NEAR(static_cast<double>(e.offset_at(t)), static_cast<double>(t) * 12e-6, 5'000);
 }
 
-TEST(core_clock_offset, IgnoresSingleSpikesAndResetsOnDeviceSteps) {
+TEST(ClockOffsetEstimator, IgnoresSingleSpikesAndResetsOnDeviceSteps) {
   ClockOffsetEstimator e;
   for (int i = 0; i < 400; ++i) e.add(i * 2'500'000LL, i * 2'500'000LL + 1'000);
   EXPECT_EQ(e.add(400 * 2'500'000LL, 400 * 2'500'000LL + 2 * kNsPerSec),
@@ -46,7 +46,7 @@ TEST(core_clock_offset, IgnoresSingleSpikesAndResetsOnDeviceSteps) {
   EXPECT_EQ(e.receive_correction(), 0);
 }
 
-TEST(core_clock_offset, ReceiveClockStepBackIsReanchoredAndRefined) {
+TEST(ClockOffsetEstimator, ReceiveClockStepBackIsReanchoredAndRefined) {
   // Latency 1 us + (i % 7) x 0.3 ms. The receive clock steps back 3 s at sample 400, on a sample
   // with 1.2 ms of latency excess: the correction starts at 3 s - 1.2 ms and the next segment's
   // lowest residual brings it to exactly 3 s; the offset estimate never moves.
@@ -71,7 +71,7 @@ TEST(core_clock_offset, ReceiveClockStepBackIsReanchoredAndRefined) {
   EXPECT_EQ(e.receive_steps(), 1U);
 }
 
-TEST(core_clock_offset, ReceiveClockStepForwardIsReanchoredAfterTheConfirmation) {
+TEST(ClockOffsetEstimator, ReceiveClockStepForwardIsReanchoredAfterTheConfirmation) {
   ClockOffsetEstimator e;
   int steps = 0;
   for (int i = 0; i < 2000; ++i) {
@@ -90,7 +90,7 @@ TEST(core_clock_offset, ReceiveClockStepForwardIsReanchoredAfterTheConfirmation)
   EXPECT_EQ(e.receive_correction(), -2 * kNsPerSec);
 }
 
-TEST(core_clock_offset, StepAcrossAPauseIsADeviceStep) {
+TEST(ClockOffsetEstimator, StepAcrossAPauseIsADeviceStep) {
   // No observations for 2 s, then the offset is 1 s lower: which clock stepped is unknown, so
   // the history is cleared (as for a device step) rather than guessing a receive correction.
   ClockOffsetEstimator e;

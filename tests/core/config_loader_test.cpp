@@ -42,13 +42,13 @@ void expect_error(const std::string& text, const std::string& key, int line,
   EXPECT_NE(what.find(reason_part), std::string::npos) << what;
 }
 
-TEST(core_config, DefaultsRoundTripThroughDump) {
+TEST(ConfigLoader, DefaultsRoundTripThroughDump) {
   const Config d = default_config();
   const std::string yaml = dump_config(d);
   EXPECT_EQ(load_config_from_string(yaml, "dump"), d) << yaml;
 }
 
-TEST(core_config, NonDefaultValuesRoundTripThroughDump) {
+TEST(ConfigLoader, NonDefaultValuesRoundTripThroughDump) {
   const Config c = default_config(
       {"lidar.model=rs16", "lidar.port=6699", "lidar.min_range=0.25", "lidar.sensor_address=\"\"",
        "lidar.vertical_angles_deg=[-15, 1.5, 13]", "imu.configure_device=false",
@@ -62,11 +62,11 @@ TEST(core_config, NonDefaultValuesRoundTripThroughDump) {
   EXPECT_EQ(load_config_from_string(yaml, "dump"), c) << yaml;
 }
 
-TEST(core_config, ShippedVlp16FileEqualsTheDefaults) {
+TEST(ConfigLoader, ShippedVlp16FileEqualsTheDefaults) {
   EXPECT_EQ(load_config(source_file("config/vlp16_mti.yaml")), default_config());
 }
 
-TEST(core_config, ShippedRs16FileDiffersOnlyInLidarIdentity) {
+TEST(ConfigLoader, ShippedRs16FileDiffersOnlyInLidarIdentity) {
   Config expected = default_config();
   expected.lidar.model = LidarModel::kRs16;
   expected.lidar.port = 6699;
@@ -76,7 +76,7 @@ TEST(core_config, ShippedRs16FileDiffersOnlyInLidarIdentity) {
   EXPECT_EQ(load_config(source_file("config/rs16_mti.yaml")), expected);
 }
 
-TEST(core_config, ShippedFilesSetEveryKey) {
+TEST(ConfigLoader, ShippedFilesSetEveryKey) {
   // Every key appears in the reference file, so the file documents the whole schema.
   const std::string text = test::read_file(source_file("config/vlp16_mti.yaml"));
   for (const auto& key : config::config_keys()) {
@@ -85,7 +85,7 @@ TEST(core_config, ShippedFilesSetEveryKey) {
   }
 }
 
-TEST(core_config, SchemaNamesAreUniqueDocumentedAndSectionsContiguous) {
+TEST(ConfigLoader, SchemaNamesAreUniqueDocumentedAndSectionsContiguous) {
   std::set<std::string> names;
   std::set<std::string> closed_sections;
   std::string section;
@@ -101,13 +101,13 @@ TEST(core_config, SchemaNamesAreUniqueDocumentedAndSectionsContiguous) {
   }
 }
 
-TEST(core_config, EmptyDocumentAndEmptySectionKeepDefaults) {
+TEST(ConfigLoader, EmptyDocumentAndEmptySectionKeepDefaults) {
   EXPECT_EQ(load_config_from_string("", "empty"), default_config());
   EXPECT_EQ(load_config_from_string("# only a comment\n", "c"), default_config());
   EXPECT_EQ(load_config_from_string("lidar:\nimu:\n", "c"), default_config());
 }
 
-TEST(core_config, PartialFileOverridesOnlyItsKeys) {
+TEST(ConfigLoader, PartialFileOverridesOnlyItsKeys) {
   const Config c = load_config_from_string(
       "lidar:\n  cut_azimuth_deg: 180\nimu:\n  noise:\n    accel_density: 0.002\n", "p");
   Config expected = default_config();
@@ -116,13 +116,13 @@ TEST(core_config, PartialFileOverridesOnlyItsKeys) {
   EXPECT_EQ(c, expected);
 }
 
-TEST(core_config_error, UnknownKeysNameKeyAndLine) {
+TEST(ConfigErrors, UnknownKeysNameKeyAndLine) {
   expect_error("lidar:\n  port: 2368\n  prot: 1\n", "lidar.prot", 3, "unknown key");
   expect_error("lidar:\n  port: 2368\npipeline:\n  x: 1\n", "pipeline", 3, "unknown key");
   expect_error("imu:\n  noise:\n    accel_densty: 1\n", "imu.noise.accel_densty", 3, "unknown key");
 }
 
-TEST(core_config_error, WrongTypesNameKeyAndLine) {
+TEST(ConfigErrors, WrongTypesNameKeyAndLine) {
   expect_error("lidar:\n  port: abc\n", "lidar.port", 2, "expected uint16");
   expect_error("lidar:\n  port: \"2368\"\n", "lidar.port", 2, "expected uint16");
   expect_error("lidar:\n\n  min_range: [1, 2]\n", "lidar.min_range", 3, "a sequence");
@@ -137,7 +137,7 @@ TEST(core_config_error, WrongTypesNameKeyAndLine) {
   expect_error("output:\n  destination: {a: 1}\n", "output.destination", 2, "a mapping");
 }
 
-TEST(core_config_error, OutOfRangeAndBadEnumsNameKeyAndLine) {
+TEST(ConfigErrors, OutOfRangeAndBadEnumsNameKeyAndLine) {
   expect_error("lidar:\n  port: 0\n", "lidar.port", 2, "out of range");
   expect_error("lidar:\n  port: 70000\n", "lidar.port", 2, "expected uint16");
   expect_error("lidar:\n  port: -1\n", "lidar.port", 2, "expected uint16");
@@ -155,7 +155,7 @@ TEST(core_config_error, OutOfRangeAndBadEnumsNameKeyAndLine) {
                "element 2");
 }
 
-TEST(core_config_error, SemanticChecksNameKeyAndLine) {
+TEST(ConfigErrors, SemanticChecksNameKeyAndLine) {
   expect_error("extrinsic:\n  lidar_in_imu:\n    quaternion: [0, 0, 0.5, 0.5]\n",
                "extrinsic.lidar_in_imu.quaternion", 3, "unit norm");
   expect_error("output:\n  destination: localhost\n", "output.destination", 2, "host:port");
@@ -167,27 +167,27 @@ TEST(core_config_error, SemanticChecksNameKeyAndLine) {
                "below lidar.max_range");
 }
 
-TEST(core_config_error, StringsMustBePrintableUtf8) {
+TEST(ConfigErrors, StringsMustBePrintableUtf8) {
   expect_error("imu:\n  device: \"/dev/tty\\x01\"\n", "imu.device", 2, "UTF-8");
   expect_error("imu:\n  device: \"/dev/\xff\"\n", "imu.device", 2, "UTF-8");
   EXPECT_EQ(load_config_from_string("imu:\n  device: /dev/capteur-\xc3\xa9\n", "u").imu.device,
             "/dev/capteur-\xc3\xa9");
 }
 
-TEST(core_config_error, StructureErrors) {
+TEST(ConfigErrors, StructureErrors) {
   expect_error("lidar:\n  port: 1\n  port: 2\n", "lidar.port", 3, "duplicate key");
   expect_error("lidar:\n  port: [1,\n", "", 3, "YAML syntax error");
   expect_error("- a\n- b\n", "", 1, "expected a mapping");
 }
 
-TEST(core_config_error, QuaternionNearUnitIsNormalised) {
+TEST(ConfigErrors, QuaternionNearUnitIsNormalised) {
   const Config c = load_config_from_string(
       "extrinsic:\n  lidar_in_imu:\n    quaternion: [0, 0, 0.7071, 0.7071]\n", "q");
   const auto& q = c.extrinsic.quaternion;
   EXPECT_NEAR(q[2] * q[2] + q[3] * q[3], 1.0, 1e-12);
 }
 
-TEST(core_config_error, MissingFileNamesTheFile) {
+TEST(ConfigErrors, MissingFileNamesTheFile) {
   try {
     (void)load_config("/nonexistent/linsd.yaml");
     FAIL() << "no error";
@@ -196,7 +196,7 @@ TEST(core_config_error, MissingFileNamesTheFile) {
   }
 }
 
-TEST(core_config_error, FileErrorsNameTheRealPath) {
+TEST(ConfigErrors, FileErrorsNameTheRealPath) {
   const auto path = std::filesystem::temp_directory_path() / "core_test_bad.yaml";
   {
     std::ofstream out(path);
@@ -221,7 +221,7 @@ namespace {
 
 // Issue 17: an error quotes at most kQuotedValueBytes of a value (never a huge message), cut on a
 // UTF-8 boundary, with the value's size.
-TEST(core_config, LongValuesAreQuotedBounded) {
+TEST(ConfigLoader, LongValuesAreQuotedBounded) {
   const std::string value = std::string(79, 'a') + "\xC3\xA9" + std::string(5000, 'b');
   const ConfigError e = load_error("output:\n  destination: \"" + value + "\"\n");
   const std::string what = e.what();
@@ -232,7 +232,7 @@ TEST(core_config, LongValuesAreQuotedBounded) {
 }
 
 // Only regular files are read: a directory or a device is an error naming the path.
-TEST(core_config, OnlyRegularFilesAreRead) {
+TEST(ConfigLoader, OnlyRegularFilesAreRead) {
   for (const char* path : {"/", "/dev/zero", "/dev/null"}) {
     try {
       (void)load_config(path);

@@ -28,7 +28,7 @@ void expect_override_error(const std::string& set, const std::string& key,
   EXPECT_NE(what.find(reason_part), std::string::npos) << what;
 }
 
-TEST(core_config_override, EveryValueType) {
+TEST(ConfigOverride, EveryValueType) {
   const Config c = default_config({
       "lidar.model=vlp16_hires",                         // enum
       "lidar.port=2369",                                 // uint16
@@ -57,25 +57,25 @@ TEST(core_config_override, EveryValueType) {
   EXPECT_EQ(c.output.destination, "[::1]:9000");
 }
 
-TEST(core_config_override, AppliesOverTheFileAndLaterWins) {
+TEST(ConfigOverride, AppliesOverTheFileAndLaterWins) {
   const Config c = load_config_from_string("lidar:\n  port: 2000\n  min_range: 1\n", "f.yaml",
                                            {"lidar.port=3000", "lidar.port=4000"});
   EXPECT_EQ(c.lidar.port, 4000);
   EXPECT_EQ(c.lidar.min_range, 1.0);
 }
 
-TEST(core_config_override, SectionMappingValue) {
+TEST(ConfigOverride, SectionMappingValue) {
   const Config c = default_config({"imu.noise={accel_density: 0.003, gyro_bias_walk: 2e-5}"});
   EXPECT_EQ(c.imu.noise.accel_density, 0.003);
   EXPECT_EQ(c.imu.noise.gyro_bias_walk, 2e-5);
   EXPECT_EQ(c.imu.noise.gyro_density, default_config().imu.noise.gyro_density);
 }
 
-TEST(core_config_override, EmptyStringValue) {
+TEST(ConfigOverride, EmptyStringValue) {
   EXPECT_EQ(default_config({"lidar.sensor_address=\"\""}).lidar.sensor_address, "");
 }
 
-TEST(core_config_override, BadOverridesNameTheOverride) {
+TEST(ConfigOverride, BadOverridesNameTheOverride) {
   expect_override_error("lidar.port", "", "expected key=value");
   expect_override_error("=5", "", "expected key=value");
   expect_override_error("lidar.prot=5", "lidar.prot", "unknown key");
@@ -93,7 +93,7 @@ TEST(core_config_override, BadOverridesNameTheOverride) {
   expect_override_error("imu.configure_device=1", "imu.configure_device", "true or false");
 }
 
-TEST(core_config_override, CrossKeyCheckNamesTheOverride) {
+TEST(ConfigOverride, CrossKeyCheckNamesTheOverride) {
   const ConfigError e = override_error({"lidar.max_range=0.2"});
   EXPECT_EQ(e.key(), "lidar.max_range");
   EXPECT_EQ(e.source(), "--set 'lidar.max_range=0.2'");
@@ -107,7 +107,7 @@ namespace {
 
 // `lidar.model: rs16` alone selects the RS-16's factory ports and address; given keys win, and
 // a dumped configuration reads back to the same values.
-TEST(core_config_override, Rs16ModelSelectsItsFactoryPortsUnlessGiven) {
+TEST(ConfigOverride, Rs16ModelSelectsItsFactoryPortsUnlessGiven) {
   const Config rs = default_config({"lidar.model=rs16"});
   EXPECT_EQ(rs.lidar.port, 6699);
   EXPECT_EQ(rs.lidar.aux_port, 7788);

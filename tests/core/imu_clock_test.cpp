@@ -41,7 +41,7 @@ TimeNs max_error(SimulatedImu& sim, double seconds, double warmup_s, ImuClock& c
   return worst;
 }
 
-TEST(core_imu_clock, SampleTimeFineWithJitterAndDriftStaysWithinBound) {
+TEST(ImuClock, SampleTimeFineWithJitterAndDriftStaysWithinBound) {
   for (double ppm : {15.0, -15.0, 0.0}) {
     SimulatedImu sim;
     sim.ppm = ppm;
@@ -56,7 +56,7 @@ TEST(core_imu_clock, SampleTimeFineWithJitterAndDriftStaysWithinBound) {
   }
 }
 
-TEST(core_imu_clock, UnwrapsTheUint32Counter) {
+TEST(ImuClock, UnwrapsTheUint32Counter) {
   SimulatedImu sim;
   sim.stf0 = 0xFFFF'FFFFU - 40'000;  // wraps after 4 s
   ImuClock clock;
@@ -65,7 +65,7 @@ TEST(core_imu_clock, UnwrapsTheUint32Counter) {
   EXPECT_EQ(clock.stats().resets, 0U);
 }
 
-TEST(core_imu_clock, DeviceResetReinitialisesAndReports) {
+TEST(ImuClock, DeviceResetReinitialisesAndReports) {
   SimulatedImu sim;
   ImuClock clock;
   for (std::int64_t i = 0; i < 4000; ++i) {
@@ -87,7 +87,7 @@ TEST(core_imu_clock, DeviceResetReinitialisesAndReports) {
   EXPECT_LE(worst, kJitterBound);
 }
 
-TEST(core_imu_clock, HostStallBacklogIsNotAReset) {
+TEST(ImuClock, HostStallBacklogIsNotAReset) {
   // The host stops reading for 0.8 s; the backlog then arrives in one burst (20 us apart).
   SimulatedImu sim;
   ImuClock clock;
@@ -120,7 +120,7 @@ TimeNs max_error_with_host_step(TimeNs step, std::int64_t at, ImuClock& clock) {
   return worst;
 }
 
-TEST(core_imu_clock, ReceiveClockStepForwardIsAbsorbed) {
+TEST(ImuClock, ReceiveClockStepForwardIsAbsorbed) {
   // Detected after 1 s of late samples (a shorter run is a stall); mapped on the pre-step clock
   // meanwhile, then re-anchored: the error bound holds throughout, nothing is reset.
   ImuClock clock;
@@ -130,7 +130,7 @@ TEST(core_imu_clock, ReceiveClockStepForwardIsAbsorbed) {
   EXPECT_NEAR(static_cast<double>(clock.stats().receive_correction_ns), -2e9, 25e3);
 }
 
-TEST(core_imu_clock, ReceiveClockStepBackIsAbsorbed) {
+TEST(ImuClock, ReceiveClockStepBackIsAbsorbed) {
   ImuClock clock;
   EXPECT_LE(max_error_with_host_step(-kNsPerSec, 2000, clock), kJitterBound);
   EXPECT_EQ(clock.stats().resets, 0U);
@@ -138,7 +138,7 @@ TEST(core_imu_clock, ReceiveClockStepBackIsAbsorbed) {
   EXPECT_NEAR(static_cast<double>(clock.stats().receive_correction_ns), 1e9, 25e3);
 }
 
-TEST(core_imu_clock, ForwardDeviceJumpIsAClockStep) {
+TEST(ImuClock, ForwardDeviceJumpIsAClockStep) {
   SimulatedImu sim;
   ImuClock clock;
   int resets = 0;
@@ -150,7 +150,7 @@ TEST(core_imu_clock, ForwardDeviceJumpIsAClockStep) {
   EXPECT_EQ(resets, 1);
 }
 
-TEST(core_imu_clock, ValidUtcWinsInvalidUtcIsIgnored) {
+TEST(ImuClock, ValidUtcWinsInvalidUtcIsIgnored) {
   ImuClock clock;
   const TimeNs utc = kT0 + 123'456'789;
   auto r = clock.resolve(ImuTimeFields{utc, kUtcValidFlag, 1000U}, kT0 + 5 * kNsPerSec);
@@ -162,7 +162,7 @@ TEST(core_imu_clock, ValidUtcWinsInvalidUtcIsIgnored) {
   EXPECT_EQ(clock.stats().source_changes, 1U);
 }
 
-TEST(core_imu_clock, UtcDropoutFallsBackOntoAWarmMapping) {
+TEST(ImuClock, UtcDropoutFallsBackOntoAWarmMapping) {
   SimulatedImu sim;
   ImuClock clock;
   TimeNs worst = 0;
@@ -177,7 +177,7 @@ TEST(core_imu_clock, UtcDropoutFallsBackOntoAWarmMapping) {
   EXPECT_LE(worst, kJitterBound);  // no re-convergence transient
 }
 
-TEST(core_imu_clock, AnchoredReplayWithoutReceiveTimes) {
+TEST(ImuClock, AnchoredReplayWithoutReceiveTimes) {
   ImuClock clock;
   EXPECT_FALSE(clock.resolve(ImuTimeFields{std::nullopt, 0, 5000U}, std::nullopt).has_value());
   EXPECT_EQ(clock.stats().untimed_samples, 1U);
@@ -194,7 +194,7 @@ TEST(core_imu_clock, AnchoredReplayWithoutReceiveTimes) {
   EXPECT_EQ(r->time, first_lidar + 2 * kPeriod);
 }
 
-TEST(core_imu_clock, NoDeviceTimeUsesTheReceiveTime) {
+TEST(ImuClock, NoDeviceTimeUsesTheReceiveTime) {
   ImuClock clock;
   const auto r = clock.resolve(ImuTimeFields{}, kT0);
   EXPECT_EQ(r->source, ImuTimeSource::kReceive);
@@ -202,7 +202,7 @@ TEST(core_imu_clock, NoDeviceTimeUsesTheReceiveTime) {
   EXPECT_FALSE(clock.resolve(ImuTimeFields{}, std::nullopt).has_value());
 }
 
-TEST(core_imu_clock, SmallBackwardStepIsReordering) {
+TEST(ImuClock, SmallBackwardStepIsReordering) {
   ImuClock clock;
   for (std::uint32_t k = 0; k < 100; ++k) {
     (void)clock.resolve(ImuTimeFields{std::nullopt, 0, 1000U + 25U * k}, kT0 + k * kPeriod);

@@ -22,7 +22,7 @@ LidarStamp velodyne(TimeNs true_time) {
   return s;
 }
 
-TEST(core_lidar_clock, HourRuleBothDirections) {
+TEST(LidarClock, HourRuleBothDirections) {
   const TimeNs just_before = kHour0 - 2 * kNsPerMs;
   const TimeNs just_after = kHour0 + 2 * kNsPerMs;
   // Sensor just after the hour, host still just before it.
@@ -54,13 +54,13 @@ void run_across_hour(TimeNs host_bias) {
   EXPECT_EQ(clock.stats().unlocked_packets, 0U);
 }
 
-TEST(core_lidar_clock, TopOfHourHostBehindOrAhead) {
+TEST(LidarClock, TopOfHourHostBehindOrAhead) {
   run_across_hour(0);
   run_across_hour(-150 * kNsPerMs);  // host before the hour while the sensor is past it
   run_across_hour(+150 * kNsPerMs);  // host past the hour while the sensor is before it
 }
 
-TEST(core_lidar_clock, SmallDecreaseIsReorderingNotRollover) {
+TEST(LidarClock, SmallDecreaseIsReorderingNotRollover) {
   LidarClock clock;
   const TimeNs t1 = kHour0 + 10 * kNsPerMs;
   const TimeNs t0 = kHour0 - 1 * kNsPerMs;  // from before the hour, arriving after t1
@@ -71,7 +71,7 @@ TEST(core_lidar_clock, SmallDecreaseIsReorderingNotRollover) {
   EXPECT_EQ(clock.stats().reordered, 2U);
 }
 
-TEST(core_lidar_clock, UnlockedSensorIsMappedOntoTheReceiveClock) {
+TEST(LidarClock, UnlockedSensorIsMappedOntoTheReceiveClock) {
   // Free-running sensor ~29.99 min ahead of the host (the worst case for the hour rule),
   // with latency jitter: resolved times keep the sensor's spacing, never flip by an hour, and
   // sit within the latency jitter of the receive times.
@@ -95,7 +95,7 @@ TEST(core_lidar_clock, UnlockedSensorIsMappedOntoTheReceiveClock) {
   EXPECT_EQ(clock.stats().clock_steps, 0U);
 }
 
-TEST(core_lidar_clock, GpsLockGainedIsAStepThenLocked) {
+TEST(LidarClock, GpsLockGainedIsAStepThenLocked) {
   LidarClock clock(250 * kNsPerMs);
   const TimeNs period = 1'327'104;
   int n = 0;
@@ -129,7 +129,7 @@ TimeNs worst_error_with_host_step(LidarClock& clock, TimeNs step, int at, int pa
   return worst;
 }
 
-TEST(core_lidar_clock, ReceiveClockStepBackIsAbsorbed) {
+TEST(LidarClock, ReceiveClockStepBackIsAbsorbed) {
   // NTP steps the host clock back 1 s under a GPS-locked sensor: the resolved times stay on the
   // sensor's timeline (no 1 s jump back, still locked), the step is counted, not a clock step.
   LidarClock clock(250 * kNsPerMs);
@@ -141,7 +141,7 @@ TEST(core_lidar_clock, ReceiveClockStepBackIsAbsorbed) {
   EXPECT_LE(std::llabs(clock.stats().offset_ns - 200'000), 1'000);
 }
 
-TEST(core_lidar_clock, ReceiveClockStepForwardIsAbsorbed) {
+TEST(LidarClock, ReceiveClockStepForwardIsAbsorbed) {
   LidarClock clock(250 * kNsPerMs);
   EXPECT_EQ(worst_error_with_host_step(clock, 2 * kNsPerSec, 2000, 6000), 0);
   EXPECT_EQ(clock.stats().receive_steps, 1U);
@@ -149,7 +149,7 @@ TEST(core_lidar_clock, ReceiveClockStepForwardIsAbsorbed) {
   EXPECT_LE(std::llabs(clock.stats().receive_correction_ns + 2 * kNsPerSec), kNsPerUs);
 }
 
-TEST(core_lidar_clock, UnlockedSensorKeepsItsSpacingAcrossAHostStep) {
+TEST(LidarClock, UnlockedSensorKeepsItsSpacingAcrossAHostStep) {
   // Free-running sensor 7 min ahead, mapped onto the host clock; the host steps back 1 s: the
   // mapped times keep the sensor spacing (no 1 s jump back), on the pre-step receive clock.
   LidarClock clock(250 * kNsPerMs);
@@ -171,7 +171,7 @@ TEST(core_lidar_clock, UnlockedSensorKeepsItsSpacingAcrossAHostStep) {
   EXPECT_EQ(clock.stats().clock_steps, 0U);
 }
 
-TEST(core_lidar_clock, RoboSenseUtcPassesThroughWithTheSameCheck) {
+TEST(LidarClock, RoboSenseUtcPassesThroughWithTheSameCheck) {
   LidarClock clock;
   LidarStamp s;
   s.kind = LidarStamp::Kind::kUtcNs;
@@ -189,7 +189,7 @@ TEST(core_lidar_clock, RoboSenseUtcPassesThroughWithTheSameCheck) {
   EXPECT_EQ(m.time, s.utc_ns);
 }
 
-TEST(core_lidar_clock, OutOfRangeStampIsFlagged) {
+TEST(LidarClock, OutOfRangeStampIsFlagged) {
   LidarClock clock;
   LidarStamp s;
   s.us_past_hour = 3'600'000'000U;
@@ -207,7 +207,7 @@ namespace {
 
 // Issue 17: a receive clock step of hours is absorbed like a 1 s step (the hour comes from the
 // previous sensor time, so the device clock stays continuous): no packet moves by an hour.
-TEST(core_lidar_clock, ReceiveClockStepOfTwoHoursIsAbsorbed) {
+TEST(LidarClock, ReceiveClockStepOfTwoHoursIsAbsorbed) {
   for (const TimeNs step : {2 * kNsPerHour, -2 * kNsPerHour}) {
     LidarClock clock(250 * kNsPerMs);
     EXPECT_EQ(worst_error_with_host_step(clock, step, 2000, 6000), 0) << step;
@@ -219,7 +219,7 @@ TEST(core_lidar_clock, ReceiveClockStepOfTwoHoursIsAbsorbed) {
 
 // An out-of-range stamp right after an unabsorbed receive step takes the newest packet's time,
 // not the receive time hours away.
-TEST(core_lidar_clock, OutOfRangeStampAfterAReceiveStepKeepsTheNewestTime) {
+TEST(LidarClock, OutOfRangeStampAfterAReceiveStepKeepsTheNewestTime) {
   LidarClock clock(250 * kNsPerMs);
   const TimeNs period = 1'327'104;
   TimeNs last = 0;

@@ -99,10 +99,10 @@ void expect_exact_revolutions(const Collected& got, const SyntheticLidar& lidar,
   }
 }
 
-class core_scan_assembler_cut : public ::testing::TestWithParam<std::tuple<double, double, bool>> {
+class ScanAssemblerCut : public ::testing::TestWithParam<std::tuple<double, double, bool>> {
 };
 
-TEST_P(core_scan_assembler_cut, CutsAtPointLevelAtAnyRpm) {
+TEST_P(ScanAssemblerCut, CutsAtPointLevelAtAnyRpm) {
   const auto [rpm, cut_deg, dual] = GetParam();
   SyntheticLidar lidar;
   lidar.rpm = rpm;
@@ -128,14 +128,14 @@ TEST_P(core_scan_assembler_cut, CutsAtPointLevelAtAnyRpm) {
   EXPECT_GT(split, 0U);
 }
 
-INSTANTIATE_TEST_SUITE_P(core_rpm, core_scan_assembler_cut,
+INSTANTIATE_TEST_SUITE_P(LidarClockRpm, ScanAssemblerCut,
                          ::testing::Values(std::make_tuple(600.0, 0.0, false),
                                            std::make_tuple(1200.0, 90.0, false),
                                            std::make_tuple(300.0, 359.5, false),
                                            std::make_tuple(600.0, 180.0, true),
                                            std::make_tuple(1200.0, 0.3, true)));
 
-TEST(core_scan_assembler, PointTimesAreRebasedToScanStart) {
+TEST(ScanAssembler, PointTimesAreRebasedToScanStart) {
   SyntheticLidar lidar;
   ScanAssembler sa(config_with(0.0), geometry16());
   const Collected got = run(sa, lidar, 200);
@@ -157,7 +157,7 @@ TEST(core_scan_assembler, PointTimesAreRebasedToScanStart) {
   }
 }
 
-TEST(core_scan_assembler, CountsInjectedLossExactly) {
+TEST(ScanAssembler, CountsInjectedLossExactly) {
   SyntheticLidar lidar;
   ScanAssembler sa(config_with(0.0), geometry16());
   const std::set<std::int64_t> skip{10, 11, 12, 50, 90, 91, 92,  93,
@@ -174,7 +174,7 @@ TEST(core_scan_assembler, CountsInjectedLossExactly) {
   EXPECT_EQ(sa.counters().packets, 230 - skip.size());
 }
 
-TEST(core_scan_assembler, MergesReorderedPacketsAndDropsLateOnes) {
+TEST(ScanAssembler, MergesReorderedPacketsAndDropsLateOnes) {
   SyntheticLidar lidar;
   ScanAssembler sa(config_with(0.0), geometry16());
   auto pkt = std::make_unique<PacketPoints>();
@@ -209,7 +209,7 @@ TEST(core_scan_assembler, MergesReorderedPacketsAndDropsLateOnes) {
   EXPECT_EQ(points, rev0);
 }
 
-TEST(core_scan_assembler, SwappedNeighboursStayInTheirRevolutionAtAnyRpm) {
+TEST(ScanAssembler, SwappedNeighboursStayInTheirRevolutionAtAnyRpm) {
   // Every 7th packet swapped with its predecessor: several swaps fall on a cut (the packet after
   // the cut arrives first). Each scan must still be exactly its revolution, with no extra cuts.
   for (const bool dual : {false, true}) {
@@ -255,7 +255,7 @@ std::int64_t last_packet_before_cut(const SyntheticLidar& lidar) {
   return k;
 }
 
-TEST(core_scan_assembler, ReorderWindowMergesAPacketDelayedPastTheCut) {
+TEST(ScanAssembler, ReorderWindowMergesAPacketDelayedPastTheCut) {
   SyntheticLidar lidar;
   const std::int64_t k = last_packet_before_cut(lidar);  // straddles the cut or ends before it
   for (std::int64_t delay = 1; delay <= static_cast<std::int64_t>(ScanAssembler::kReorderWindow);
@@ -271,7 +271,7 @@ TEST(core_scan_assembler, ReorderWindowMergesAPacketDelayedPastTheCut) {
   }
 }
 
-TEST(core_scan_assembler, PacketDelayedBeyondTheWindowIsLateAndCutsNothing) {
+TEST(ScanAssembler, PacketDelayedBeyondTheWindowIsLateAndCutsNothing) {
   SyntheticLidar lidar;
   const std::int64_t k = last_packet_before_cut(lidar) - 1;  // entirely before the cut
   const auto delay = static_cast<std::int64_t>(ScanAssembler::kReorderWindow) + 3;
@@ -288,7 +288,7 @@ TEST(core_scan_assembler, PacketDelayedBeyondTheWindowIsLateAndCutsNothing) {
   EXPECT_EQ(got.scans[0].missing_packets, 1U);   // (the scan was handed out before it came)
 }
 
-TEST(core_scan_assembler, StraddlingPacketBeyondTheWindowDropsOnlyItsOldPoints) {
+TEST(ScanAssembler, StraddlingPacketBeyondTheWindowDropsOnlyItsOldPoints) {
   SyntheticLidar lidar;
   lidar.start_cdeg = 100;  // the cut falls inside a packet
   std::int64_t k = 0;      // the packet holding the cut
@@ -311,7 +311,7 @@ TEST(core_scan_assembler, StraddlingPacketBeyondTheWindowDropsOnlyItsOldPoints) 
   EXPECT_EQ(got.points[1].size(), rev1);
 }
 
-TEST(core_scan_assembler, DropsRepeatedDatagrams) {
+TEST(ScanAssembler, DropsRepeatedDatagrams) {
   SyntheticLidar lidar;
   ScanAssembler sa(config_with(0.0), geometry16());
   auto pkt = std::make_unique<PacketPoints>();
@@ -331,7 +331,7 @@ TEST(core_scan_assembler, DropsRepeatedDatagrams) {
   EXPECT_EQ(points, rev0);
 }
 
-TEST(core_scan_assembler, DropsWholeScansWhenThePoolIsExhausted) {
+TEST(ScanAssembler, DropsWholeScansWhenThePoolIsExhausted) {
   SyntheticLidar lidar;
   ScanAssembler sa(config_with(0.0, /*pool=*/2), geometry16());
   auto pkt = std::make_unique<PacketPoints>();
@@ -363,7 +363,7 @@ TEST(core_scan_assembler, DropsWholeScansWhenThePoolIsExhausted) {
   EXPECT_EQ(held[2].sequence, held[1].sequence + 1 + sa.counters().dropped_scans);
 }
 
-TEST(core_scan_assembler, CountsOverflowedPoints) {
+TEST(ScanAssembler, CountsOverflowedPoints) {
   SyntheticLidar lidar;
   LidarConfig c = config_with(0.0);
   c.max_columns = 500;
@@ -381,7 +381,7 @@ TEST(core_scan_assembler, CountsOverflowedPoints) {
   EXPECT_EQ(sa.counters().overflowed_points, (rev0 - 500U * 16U) + (rev1 - 500U * 16U));
 }
 
-TEST(core_scan_assembler, ForcesACutWhenTheAzimuthNeverCrosses) {
+TEST(ScanAssembler, ForcesACutWhenTheAzimuthNeverCrosses) {
   SyntheticLidar lidar;
   lidar.rpm = 0.0;  // motor stopped: azimuth constant
   lidar.start_cdeg = 9000;
@@ -393,7 +393,7 @@ TEST(core_scan_assembler, ForcesACutWhenTheAzimuthNeverCrosses) {
   for (const Scan& s : got.scans) EXPECT_LE(to_seconds(s.end_time - s.start_time), scan_s + 0.002);
 }
 
-TEST(core_scan_assembler, RestartsAfterTheClockStepsBack) {
+TEST(ScanAssembler, RestartsAfterTheClockStepsBack) {
   SyntheticLidar lidar;
   ScanAssembler sa(config_with(0.0), geometry16());
   auto pkt = std::make_unique<PacketPoints>();
@@ -411,7 +411,7 @@ TEST(core_scan_assembler, RestartsAfterTheClockStepsBack) {
   EXPECT_GE(after_step, 3U);  // (400 - 100) packets = 3.98 revolutions after the step
 }
 
-TEST(core_scan_assembler, NoAllocationPerPacketAfterConstruction) {
+TEST(ScanAssembler, NoAllocationPerPacketAfterConstruction) {
   SyntheticLidar lidar;
   lidar.rpm = 1200;
   ScanAssembler sa(config_with(45.0), geometry16());

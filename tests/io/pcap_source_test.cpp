@@ -28,7 +28,7 @@ std::vector<SourceRecord> read_all(PcapSource& src, std::vector<Bytes>* payloads
   return out;
 }
 
-TEST(io_pcap, EthernetRoundTripThroughWriter) {
+TEST(PcapSource, EthernetRoundTripThroughWriter) {
   test::TempDir dir("eth");
   const auto path = dir.file("a.pcap");
   {
@@ -63,7 +63,7 @@ TEST(io_pcap, EthernetRoundTripThroughWriter) {
   EXPECT_EQ(src.read(rec, 0ms), ReadStatus::kEndOfStream);
 }
 
-TEST(io_pcap, WriterProducesValidIpv4HeaderChecksum) {
+TEST(PcapSource, WriterProducesValidIpv4HeaderChecksum) {
   test::TempDir dir("csum");
   const auto path = dir.file("a.pcap");
   {
@@ -99,9 +99,9 @@ struct LinkCase {
   Bytes (*wrap)(const Bytes&);
 };
 
-class io_pcap_link : public ::testing::TestWithParam<LinkCase> {};
+class PcapLink : public ::testing::TestWithParam<LinkCase> {};
 
-TEST_P(io_pcap_link, DeliversUdpAndSkipsUnrelated) {
+TEST_P(PcapLink, DeliversUdpAndSkipsUnrelated) {
   const auto& c = GetParam();
   test::TempDir dir(c.label);
   const Bytes p1 = test::pattern(1206, 4);
@@ -156,7 +156,7 @@ Bytes wrap_raw(const Bytes& l3) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    AllLinks, io_pcap_link,
+    AllLinks, PcapLink,
     ::testing::Values(LinkCase{"ethernet", kLinkTypeEthernet, wrap_eth},
                       LinkCase{"vlan", kLinkTypeEthernet, wrap_vlan},
                       LinkCase{"qinq", kLinkTypeEthernet, wrap_qinq},
@@ -167,7 +167,7 @@ INSTANTIATE_TEST_SUITE_P(
                       LinkCase{"raw", kLinkTypeRaw, wrap_raw}),
     [](const ::testing::TestParamInfo<LinkCase>& p) { return std::string(p.param.label); });
 
-TEST(io_pcap, NanosecondAndBigEndianFiles) {
+TEST(PcapSource, NanosecondAndBigEndianFiles) {
   for (const bool big : {false, true}) {
     for (const bool nano : {false, true}) {
       test::TempDir dir(std::string("ts") + (big ? "b" : "l") + (nano ? "n" : "u"));
@@ -189,7 +189,7 @@ TEST(io_pcap, NanosecondAndBigEndianFiles) {
   }
 }
 
-TEST(io_pcap, FiltersByPortAndSourceAddress) {
+TEST(PcapSource, FiltersByPortAndSourceAddress) {
   test::TempDir dir("filter");
   IpSpec other;
   other.src = 0x0A000002;
@@ -212,7 +212,7 @@ TEST(io_pcap, FiltersByPortAndSourceAddress) {
   EXPECT_EQ(src.stats().records, 2U);
 }
 
-TEST(io_pcap, IpOptionsFragmentsAndShortCaptures) {
+TEST(PcapSource, IpOptionsFragmentsAndShortCaptures) {
   test::TempDir dir("ipopt");
   IpSpec options;
   options.option_words = 3;  // IHL 8
@@ -245,7 +245,7 @@ TEST(io_pcap, IpOptionsFragmentsAndShortCaptures) {
   EXPECT_EQ(src.stats().malformed, 1U);
 }
 
-TEST(io_pcap, EthernetPaddingIsNotPayload) {
+TEST(PcapSource, EthernetPaddingIsNotPayload) {
   test::TempDir dir("pad");
   Bytes f = wrap_eth(test::ipv4_udp({}, 2368, 2368, test::pattern(4, 1)));
   test::append(f, Bytes(60 - 46, 0xEE));  // padded to the minimum Ethernet frame (60)
@@ -255,7 +255,7 @@ TEST(io_pcap, EthernetPaddingIsNotPayload) {
   EXPECT_EQ(payloads[0], test::pattern(4, 1));
 }
 
-TEST(io_pcap, CutOffLastRecordWarnsWithOffsetAndKeepsCompletePackets) {
+TEST(PcapSource, CutOffLastRecordWarnsWithOffsetAndKeepsCompletePackets) {
   for (const std::size_t cut :
        {std::size_t{1}, std::size_t{1000}, std::size_t{16 + 1206 + 42 - 5}}) {
     test::TempDir dir("cut" + std::to_string(cut));
@@ -288,7 +288,7 @@ TEST(io_pcap, CutOffLastRecordWarnsWithOffsetAndKeepsCompletePackets) {
   }
 }
 
-TEST(io_pcap, NotAPcapNamesTheFile) {
+TEST(PcapSource, NotAPcapNamesTheFile) {
   test::TempDir dir("bad");
   const auto path = dir.file("notes.txt");
   test::write_bytes(path, "this is not a capture file, just some text that is long enough\n");
@@ -307,7 +307,7 @@ TEST(io_pcap, NotAPcapNamesTheFile) {
   }
 }
 
-TEST(io_pcap, UnsupportedLinkTypeNamesTheFileAndType) {
+TEST(PcapSource, UnsupportedLinkTypeNamesTheFileAndType) {
   test::TempDir dir("dlt");
   const auto path = write_frames(dir, 105, {test::pattern(30, 1)});  // IEEE 802.11
   try {

@@ -33,7 +33,7 @@ Counts count(const std::filesystem::path& path) {
   return c;
 }
 
-TEST(io_real_capture, RustLidarUtils) {
+TEST(RealCapture, RustLidarUtils) {
   LINS_REQUIRE_SHARED_FILE(path, "velodyne/rust-lidar-utils_vlp16_1rot.pcap");
   const auto c = count(path);
   EXPECT_EQ(c.data, 84U);
@@ -41,14 +41,14 @@ TEST(io_real_capture, RustLidarUtils) {
   EXPECT_NEAR(to_seconds(c.last - c.first), 0.11, 0.02);
 }
 
-TEST(io_real_capture, EinrideConverted) {
+TEST(RealCapture, EinrideConverted) {
   LINS_REQUIRE_SHARED_FILE(path, "velodyne/einride_vlp16_13rot.CONVERTED.pcap");
   const auto c = count(path);
   EXPECT_EQ(c.data, 1000U);
   EXPECT_EQ(c.position, 0U);
 }
 
-TEST(io_real_capture, Veloview1200Rpm) {
+TEST(RealCapture, Veloview1200Rpm) {
   LINS_REQUIRE_SHARED_FILE(path, "velodyne/veloview_vlp16_1200rpm_51rot.pcap");
   const auto c = count(path);
   EXPECT_EQ(c.data, 1902U);
@@ -56,17 +56,17 @@ TEST(io_real_capture, Veloview1200Rpm) {
   EXPECT_NEAR(to_seconds(c.last - c.first), 2.52, 0.05);
 }
 
-TEST(io_real_capture, NebulaDual) {
+TEST(RealCapture, NebulaDual) {
   LINS_REQUIRE_SHARED_FILE(path, "velodyne/nebula_vlp16_dual_8rot.CONVERTED.pcap");
   EXPECT_EQ(count(path).data, 1206U);
 }
 
-TEST(io_real_capture, MrptCarved) {
+TEST(RealCapture, MrptCarved) {
   LINS_REQUIRE_SHARED_FILE(path, "velodyne/mrpt_vlp16_1rot.CARVED.pcap");
   EXPECT_EQ(count(path).data, 75U);
 }
 
-TEST(io_real_capture, SourceFilterDropsOtherSensors) {
+TEST(RealCapture, SourceFilterDropsOtherSensors) {
   LINS_REQUIRE_SHARED_FILE(path, "velodyne/rust-lidar-utils_vlp16_1rot.pcap");
   PcapSource src(path, PcapFilter{{}, 0xC0A801C9});  // .201, but this capture is from .200
   SourceRecord rec;

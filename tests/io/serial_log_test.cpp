@@ -14,7 +14,7 @@ namespace {
 using test::Bytes;
 using namespace std::chrono_literals;
 
-TEST(io_xlog, MatchesTheDocumentedExampleByteForByte) {
+TEST(Xlog, MatchesTheDocumentedExampleByteForByte) {
   test::TempDir dir("xlog_doc");
   const auto path = dir.file("a.xlog");
   {
@@ -29,7 +29,7 @@ TEST(io_xlog, MatchesTheDocumentedExampleByteForByte) {
   EXPECT_EQ(Bytes(file.begin(), file.end()), expected);
 }
 
-TEST(io_xlog, RoundTripKeepsBytesAndTimes) {
+TEST(Xlog, RoundTripKeepsBytesAndTimes) {
   test::TempDir dir("xlog_rt");
   const auto path = dir.file("a.xlog");
   std::vector<Bytes> chunks;
@@ -57,7 +57,7 @@ TEST(io_xlog, RoundTripKeepsBytesAndTimes) {
   EXPECT_FALSE(src.truncated_tail_offset().has_value());
 }
 
-TEST(io_xlog, CutOffLastRecordWarnsWithOffset) {
+TEST(Xlog, CutOffLastRecordWarnsWithOffset) {
   for (const std::size_t cut : {std::size_t{1}, std::size_t{100}, std::size_t{108}}) {
     test::TempDir dir("xlog_cut" + std::to_string(cut));
     const auto path = dir.file("cut.xlog");
@@ -84,7 +84,7 @@ TEST(io_xlog, CutOffLastRecordWarnsWithOffset) {
   }
 }
 
-TEST(io_xlog, ImpossibleLengthIsAnErrorAfterTheGoodRecords) {
+TEST(Xlog, ImpossibleLengthIsAnErrorAfterTheGoodRecords) {
   test::TempDir dir("xlog_bad");
   const auto path = dir.file("bad.xlog");
   {
@@ -105,7 +105,7 @@ TEST(io_xlog, ImpossibleLengthIsAnErrorAfterTheGoodRecords) {
   EXPECT_EQ(src.stats().errors, 1U);
 }
 
-TEST(io_xlog, RejectsOtherFilesNamingThem) {
+TEST(Xlog, RejectsOtherFilesNamingThem) {
   test::TempDir dir("xlog_rej");
   const auto raw = dir.file("raw.mtb");
   test::write_bytes(raw, std::string("\xFA\xFF\x36\x00\xCB", 5));
@@ -121,7 +121,7 @@ TEST(io_xlog, RejectsOtherFilesNamingThem) {
   EXPECT_THROW(XlogSource{v2}, std::runtime_error);
 }
 
-TEST(io_mtb, ReplaysRawBytesInChunksWithoutTimes) {
+TEST(MtbSource, ReplaysRawBytesInChunksWithoutTimes) {
   test::TempDir dir("mtb");
   const auto path = dir.file("raw.mtb");
   const Bytes all = test::pattern(10'000, 3);
@@ -141,7 +141,7 @@ TEST(io_mtb, ReplaysRawBytesInChunksWithoutTimes) {
   EXPECT_EQ(src.stats().bytes, 10'000U);
 }
 
-TEST(io_mtb, OpenSerialLogDetectsByMagic) {
+TEST(MtbSource, OpenSerialLogDetectsByMagic) {
   test::TempDir dir("detect");
   const auto x = dir.file("log.bin");  // the extension does not matter
   {
@@ -167,7 +167,7 @@ TEST(io_mtb, OpenSerialLogDetectsByMagic) {
   EXPECT_THROW(MtbSource{dir.file("missing2.mtb")}, std::runtime_error);
 }
 
-TEST(io_mtb, RealRawCaptureIsReplayedWhole) {
+TEST(MtbSource, RealRawCaptureIsReplayedWhole) {
   LINS_REQUIRE_SHARED_FILE(path, "xsens/aarondewindt_mti_400hz_raw.bin");
   MtbSource src(path);
   SourceRecord rec;
@@ -204,7 +204,7 @@ std::thread feed_fifo(const std::filesystem::path& path, Bytes bytes) {
 // Issue 17: open_serial_log opens the input once and never seeks, so a FIFO replays like the
 // file: an .xlog (its magic read once, header skipped by reading) and a raw .mtb (the probed
 // bytes delivered first).
-TEST(io_serial_log, OpensAFifoOnceForXlogAndMtb) {
+TEST(SerialLog, OpensAFifoOnceForXlogAndMtb) {
   test::TempDir dir("serial_log_fifo");
   const auto xlog = dir.file("a.xlog");
   {

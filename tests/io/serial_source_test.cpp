@@ -81,7 +81,7 @@ SerialSourceOptions options_for(const std::filesystem::path& link) {
   return o;
 }
 
-TEST(io_serial, ReadsAndWritesThroughAPty) {
+TEST(SerialSource, ReadsAndWritesThroughAPty) {
   test::TempDir dir("pty_rw");
   FakeDevice dev(dir.file("imu"));
   SerialSource src(options_for(dir.file("imu")));
@@ -99,7 +99,7 @@ TEST(io_serial, ReadsAndWritesThroughAPty) {
   EXPECT_GE(std::chrono::steady_clock::now() - t0, 49ms);
 }
 
-TEST(io_serial, SurvivesTheDeviceDisappearingAndComingBack) {
+TEST(SerialSource, SurvivesTheDeviceDisappearingAndComingBack) {
   test::TempDir dir("pty_hotplug");
   FakeDevice dev(dir.file("imu"));
   SerialSource src(options_for(dir.file("imu")));
@@ -124,7 +124,7 @@ TEST(io_serial, SurvivesTheDeviceDisappearingAndComingBack) {
   EXPECT_EQ(src.stats().disconnects, 1U);
 }
 
-TEST(io_serial, MissingDeviceAtStart) {
+TEST(SerialSource, MissingDeviceAtStart) {
   test::TempDir dir("pty_missing");
   const auto link = dir.file("nothing");
   try {

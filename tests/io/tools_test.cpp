@@ -77,7 +77,7 @@ std::size_t column(const std::vector<std::string>& header, const std::string& na
   return 0;
 }
 
-TEST(io_tools, DecodeLidarCsvHasOneRowPerPoint) {
+TEST(Tools, DecodeLidarCsvHasOneRowPerPoint) {
   LINS_REQUIRE_SHARED_FILE(path, "velodyne/rust-lidar-utils_vlp16_1rot.pcap");
   test::TempDir dir("decode_csv");
   const ToolRun r = run_tool(std::string(LINS_DECODE_BIN) + " " + path.string() + " --csv", dir);
@@ -109,7 +109,7 @@ TEST(io_tools, DecodeLidarCsvHasOneRowPerPoint) {
   EXPECT_NE(r.err.find("return mode: strongest"), std::string::npos) << r.err;
 }
 
-TEST(io_tools, DecodeScansCountsRevolutions) {
+TEST(Tools, DecodeScansCountsRevolutions) {
   LINS_REQUIRE_SHARED_FILE(path, "velodyne/veloview_vlp16_1200rpm_51rot.pcap");
   test::TempDir dir("decode_scans");
   const ToolRun r =
@@ -125,7 +125,7 @@ TEST(io_tools, DecodeScansCountsRevolutions) {
   EXPECT_LE(scans, 53U);
 }
 
-TEST(io_tools, DecodeRejectsANonPcapNamingIt) {
+TEST(Tools, DecodeRejectsANonPcapNamingIt) {
   test::TempDir dir("decode_bad");
   const auto bad = dir.file("bad.pcap");
   test::write_bytes(bad, "definitely not a pcap file at all........");
@@ -134,7 +134,7 @@ TEST(io_tools, DecodeRejectsANonPcapNamingIt) {
   EXPECT_NE(r.err.find(bad.string()), std::string::npos) << r.err;
 }
 
-TEST(io_tools, DecodeImuFromMtbAndXlogAgree) {
+TEST(Tools, DecodeImuFromMtbAndXlogAgree) {
   LINS_REQUIRE_SHARED_FILE(path, "xsens/einride_mti_t1_output.bin");
   test::TempDir dir("decode_imu");
   // The same bytes as an .xlog, split into 100-byte chunks with receive times.
@@ -177,7 +177,7 @@ TEST(io_tools, DecodeImuFromMtbAndXlogAgree) {
 
 // --csv prints every inertial value so that it reads back to the decoder's number exactly, in
 // all three payload formats (float32, fixed-point 12.20, float64).
-TEST(io_tools, DecodeImuCsvValuesReadBackExactly) {
+TEST(Tools, DecodeImuCsvValuesReadBackExactly) {
   for (const char* name : {"xsens/einride_mti_t1_output.bin", "xsens/einride_mti_t2_output.bin",
                            "xsens/einride_mti_t4_output.bin"}) {
     LINS_REQUIRE_SHARED_FILE(path, name);
@@ -261,7 +261,7 @@ Synthetic decode_synthetic(const std::filesystem::path& pcap, const std::string&
   return s;
 }
 
-TEST(io_tools, DecodeSyntheticVlp16OverLinuxSll2) {
+TEST(Tools, DecodeSyntheticVlp16OverLinuxSll2) {
   test::TempDir dir("synth_vlp");
   const auto pcap = dir.file("vlp.pcap");
   {
@@ -293,7 +293,7 @@ TEST(io_tools, DecodeSyntheticVlp16OverLinuxSll2) {
   EXPECT_NE(s.err.find("10 data, 0 position"), std::string::npos) << s.err;
 }
 
-TEST(io_tools, DecodeSyntheticRs16WithDifop) {
+TEST(Tools, DecodeSyntheticRs16WithDifop) {
   test::TempDir dir("synth_rs");
   const auto pcap = dir.file("rs16.pcap");
   const TimeNs t0 = 1'700'000'000 * kNsPerSec;
@@ -350,7 +350,7 @@ TEST(io_tools, DecodeSyntheticRs16WithDifop) {
 }
 
 // lins-record end to end: UDP from loopback and a pty as the IMU, stopped with SIGINT.
-TEST(io_tools, RecordWritesPcapAndXlogUntilSigint) {
+TEST(Tools, RecordWritesPcapAndXlogUntilSigint) {
   test::TempDir dir("record");
   const int master = ::posix_openpt(O_RDWR | O_NOCTTY);
   ASSERT_GE(master, 0);

@@ -59,7 +59,7 @@ UdpSourceOptions loopback_options() {
   return o;
 }
 
-TEST(io_udp, DeliversDatagramsWithReceiveTime) {
+TEST(UdpSource, DeliversDatagramsWithReceiveTime) {
   UdpSource src(loopback_options());
   ASSERT_NE(src.local_port(), 0);
   EXPECT_GT(src.granted_receive_buffer(), 0U);
@@ -83,7 +83,7 @@ TEST(io_udp, DeliversDatagramsWithReceiveTime) {
   EXPECT_EQ(src.stats().bytes, 1206U + 512U);
 }
 
-TEST(io_udp, WrongSenderIsCountedAndDropped) {
+TEST(UdpSource, WrongSenderIsCountedAndDropped) {
   UdpSource src(loopback_options());
   Sender stranger(kLoopback2);
   Sender sensor(kLoopback);
@@ -97,7 +97,7 @@ TEST(io_udp, WrongSenderIsCountedAndDropped) {
   EXPECT_EQ(src.stats().records, 1U);
 }
 
-TEST(io_udp, OversizeDatagramIsCountedAndDropped) {
+TEST(UdpSource, OversizeDatagramIsCountedAndDropped) {
   UdpSource src(loopback_options());
   Sender s(kLoopback);
   s.send(src.local_port(), test::pattern(1249, 6));  // one byte over the limit
@@ -110,7 +110,7 @@ TEST(io_udp, OversizeDatagramIsCountedAndDropped) {
   EXPECT_EQ(src.stats().oversize, 2U);
 }
 
-TEST(io_udp, ReadHonoursTheTimeout) {
+TEST(UdpSource, ReadHonoursTheTimeout) {
   UdpSource src(loopback_options());
   SourceRecord rec;
   const auto t0 = std::chrono::steady_clock::now();
@@ -121,7 +121,7 @@ TEST(io_udp, ReadHonoursTheTimeout) {
   EXPECT_EQ(src.read(rec, 0ms), ReadStatus::kTimeout);
 }
 
-TEST(io_udp, BindFailureNamesTheAddress) {
+TEST(UdpSource, BindFailureNamesTheAddress) {
   UdpSource first(loopback_options());
   UdpSourceOptions o = loopback_options();
   o.bind_address = "10.255.255.254";  // not a local address
@@ -135,7 +135,7 @@ TEST(io_udp, BindFailureNamesTheAddress) {
   EXPECT_THROW(UdpSource{o}, std::runtime_error);
 }
 
-TEST(io_udp, ParsesAndFormatsAddresses) {
+TEST(UdpSource, ParsesAndFormatsAddresses) {
   EXPECT_EQ(parse_ipv4("192.168.1.201"), std::optional<std::uint32_t>(0xC0A801C9));
   EXPECT_FALSE(parse_ipv4("").has_value());
   EXPECT_FALSE(parse_ipv4("300.1.1.1").has_value());

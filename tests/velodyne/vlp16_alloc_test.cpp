@@ -16,14 +16,14 @@ namespace {
 
 void* volatile g_sink = nullptr;
 
-TEST(velodyne_allocation, CounterSeesAnAllocation) {  // the counter is linked and working
+TEST(Vlp16Allocation, CounterSeesAnAllocation) {  // the counter is linked and working
   const test::AllocationScope scope;
   auto block = std::make_unique<std::array<char, 64>>();
   g_sink = block.get();
   EXPECT_EQ(scope.count(), 1U);
 }
 
-TEST(velodyne_allocation, DecodingAllocatesNothing) {
+TEST(Vlp16Allocation, DecodingAllocatesNothing) {
   // Strongest, last, dual and a packet with a bad block, plus position packets with and
   // without a sentence (encoded before counting: the encoder is not the hot path).
   std::vector<std::array<std::uint8_t, 1206>> packets;

@@ -22,7 +22,7 @@ std::vector<std::uint8_t> good_packet() {
   return {a.begin(), a.end()};
 }
 
-TEST(velodyne_bad_input, WrongSizesAreRejected) {
+TEST(Vlp16BadInput, WrongSizesAreRejected) {
   const Vlp16Decoder decoder(Vlp16DecoderOptions{});
   PacketPoints out;
   Vlp16DecoderStats stats;
@@ -50,9 +50,9 @@ void PrintTo(const BlockCorruption& c, std::ostream* os) {
   *os << c.name;
 }
 
-class velodyne_block_corruption : public ::testing::TestWithParam<BlockCorruption> {};
+class Vlp16BlockCorruption : public ::testing::TestWithParam<BlockCorruption> {};
 
-TEST_P(velodyne_block_corruption, OnlyTheBadBlockIsDropped) {
+TEST_P(Vlp16BlockCorruption, OnlyTheBadBlockIsDropped) {
   const auto& c = GetParam();
   auto bytes = good_packet();
   store_le<std::uint16_t>(bytes, c.block * 100, c.flag);
@@ -78,7 +78,7 @@ TEST_P(velodyne_block_corruption, OnlyTheBadBlockIsDropped) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Table, velodyne_block_corruption,
+INSTANTIATE_TEST_SUITE_P(Table, Vlp16BlockCorruption,
                          ::testing::Values(BlockCorruption{"BadFlagMiddle", 5, 0xDDFF, 1200, true},
                                            BlockCorruption{"BadFlagFirst", 0, 0x0000, 1000, true},
                                            BlockCorruption{"BadFlagLast", 11, 0xEEFE, 1440, true},
@@ -88,7 +88,7 @@ INSTANTIATE_TEST_SUITE_P(Table, velodyne_block_corruption,
                          [](const auto& param_info) { return std::string(param_info.param.name); });
 
 // The VeloView capture sends exactly 36000 at the wrap (35920, 36000, 80): read it as 0.
-TEST(velodyne_bad_input, Azimuth36000IsTheWrapNotAnError) {
+TEST(Vlp16BadInput, Azimuth36000IsTheWrapNotAnError) {
   auto spec = make_single_spec(35800, 40);
   auto bytes = encode_vlp16_data_packet(spec);
   store_le<std::uint16_t>(bytes, 5 * 100 + 2, 36000);  // block 5 = 35800 + 200 = 36000
@@ -100,7 +100,7 @@ TEST(velodyne_bad_input, Azimuth36000IsTheWrapNotAnError) {
   EXPECT_EQ(out.points[4 * 32 + 31].azimuth_cdeg, 35993);  // 35960 + 32.5
 }
 
-TEST(velodyne_bad_input, GlitchAndGapUseThePacketRate) {
+TEST(Vlp16BadInput, GlitchAndGapUseThePacketRate) {
   auto spec = make_single_spec(1000, 40);
   spec.azimuth_cdeg[6] = 700;  // backwards glitch: 5->6 and 6->7 are not interpolated
   const Vlp16Decoder decoder(Vlp16DecoderOptions{});
@@ -116,7 +116,7 @@ TEST(velodyne_bad_input, GlitchAndGapUseThePacketRate) {
   EXPECT_EQ(out.points[6 * 32 + 31].azimuth_cdeg, 9240 + 33);
 }
 
-TEST(velodyne_bad_input, DualPairWithOneBadBlockKeepsTheOther) {
+TEST(Vlp16BadInput, DualPairWithOneBadBlockKeepsTheOther) {
   auto spec = make_single_spec(0, 0, L::kReturnDual);
   for (std::size_t k = 0; k < 6; ++k) {
     spec.azimuth_cdeg[2 * k] = spec.azimuth_cdeg[2 * k + 1] = static_cast<std::uint16_t>(40 * k);
@@ -135,7 +135,7 @@ TEST(velodyne_bad_input, DualPairWithOneBadBlockKeepsTheOther) {
   EXPECT_EQ(out.points[0].return_flags, kReturnLast | kReturnStrongest);
 }
 
-TEST(velodyne_bad_input, TimestampPastTheHourIsRejected) {
+TEST(Vlp16BadInput, TimestampPastTheHourIsRejected) {
   auto bytes = good_packet();
   store_le<std::uint32_t>(bytes, 1200, 3'600'000'000U);
   const Vlp16Decoder decoder(Vlp16DecoderOptions{});
@@ -147,7 +147,7 @@ TEST(velodyne_bad_input, TimestampPastTheHourIsRejected) {
   EXPECT_TRUE(decoder.decode(bytes, out).has_value());
 }
 
-TEST(velodyne_bad_input, GarbageAndAllBadBlocks) {
+TEST(Vlp16BadInput, GarbageAndAllBadBlocks) {
   const Vlp16Decoder decoder(Vlp16DecoderOptions{});
   PacketPoints out;
   Vlp16DecoderStats stats;

@@ -40,7 +40,7 @@ void PrintTo(const CaptureCase& c, std::ostream* os) {
   *os << c.file;
 }
 
-class velodyne_capture : public ::testing::TestWithParam<CaptureCase> {};
+class Vlp16Capture : public ::testing::TestWithParam<CaptureCase> {};
 
 struct Summary {
   Vlp16DecoderStats stats;
@@ -94,7 +94,7 @@ Summary decode_capture(const test::CaptureFile& cap, const CaptureCase& c) {
   return s;
 }
 
-TEST_P(velodyne_capture, Golden) {
+TEST_P(Vlp16Capture, Golden) {
   const CaptureCase& c = GetParam();
   LINS_REQUIRE_SHARED_FILE(path, std::string("velodyne/") + c.file);
   const auto cap = test::load_velodyne_capture(path);
@@ -153,11 +153,11 @@ void expect_timestamp_only_position_packets(const char* file, std::size_t expect
   }
 }
 
-TEST(velodyne_capture_position, RustLidarUtils) {
+TEST(Vlp16CapturePosition, RustLidarUtils) {
   expect_timestamp_only_position_packets("rust-lidar-utils_vlp16_1rot.pcap", 16);
 }
 
-TEST(velodyne_capture_position, VeloView) {
+TEST(Vlp16CapturePosition, VeloView) {
   expect_timestamp_only_position_packets("veloview_vlp16_1200rpm_51rot.pcap", 367);
 }
 
@@ -168,7 +168,7 @@ TEST(velodyne_capture_position, VeloView) {
 // deg, not rejected. Point positions are checked against Nebula and VeloView in
 // vlp16_reference_test.cpp.
 INSTANTIATE_TEST_SUITE_P(
-    Real, velodyne_capture,
+    Real, Vlp16Capture,
     ::testing::Values(
         CaptureCase{"RustLidarUtils1Rot", "rust-lidar-utils_vlp16_1rot.pcap", 84, 16, 0x37, 0x21, 1,
                     600.0, 109.8, 19579, 12677, 0, 0x29fd8d8bfcd7170dULL, 119, 372},

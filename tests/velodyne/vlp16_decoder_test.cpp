@@ -62,15 +62,15 @@ void expect_single_round_trip(std::uint8_t mode, std::uint8_t expected_flags) {
   }
 }
 
-TEST(velodyne_decoder, RoundTripStrongest) {
+TEST(Vlp16Decoder, RoundTripStrongest) {
   expect_single_round_trip(vlp16_layout::kReturnStrongest, kReturnStrongest);
 }
 
-TEST(velodyne_decoder, RoundTripLast) {
+TEST(Vlp16Decoder, RoundTripLast) {
   expect_single_round_trip(vlp16_layout::kReturnLast, kReturnLast);
 }
 
-TEST(velodyne_decoder, RoundTripDualMergesIdenticalReturns) {
+TEST(Vlp16Decoder, RoundTripDualMergesIdenticalReturns) {
   Vlp16PacketSpec spec = make_single_spec(500, 0, vlp16_layout::kReturnDual);
   for (std::size_t k = 0; k < 6; ++k) {
     spec.azimuth_cdeg[2 * k] = spec.azimuth_cdeg[2 * k + 1] =
@@ -125,7 +125,7 @@ TEST(velodyne_decoder, RoundTripDualMergesIdenticalReturns) {
 
 // §1.10: laser 7, raw 51154 (102.308 m), azimuth 27742 -> ROS (13.1138, 100.6951, 12.4631) with
 // z += vo. The motor is stopped (all azimuths equal), so record 7's firing azimuth is exact.
-TEST(velodyne_decoder, WorkedExampleXyz) {
+TEST(Vlp16Decoder, WorkedExampleXyz) {
   Vlp16PacketSpec spec = make_single_spec(27742, 0);
   spec.distance_raw[3][7] = 51154;
   spec.distance_raw[3][16] = 5000;  // laser 0, 10 m
@@ -159,7 +159,7 @@ TEST(velodyne_decoder, WorkedExampleXyz) {
 // §1.7: A_b = 100, A_b+1 = 140, record 20 -> 123.33 -> 123 (1.23 deg). Wrap 35980 -> 20, record
 // 31 (offset 89.856 us, 0.8125 of the block): 36012.5, rounded half up (as C round()) -> 13;
 // wire-formats.md rounds that tie down to 12.
-TEST(velodyne_decoder, WorkedExampleAzimuthInterpolationAndWrap) {
+TEST(Vlp16Decoder, WorkedExampleAzimuthInterpolationAndWrap) {
   const Vlp16Decoder decoder(wide_options());
   PacketPoints out;
   ASSERT_TRUE(decoder.decode(encode_vlp16_data_packet(make_single_spec(100, 40)), out));
@@ -176,7 +176,7 @@ TEST(velodyne_decoder, WorkedExampleAzimuthInterpolationAndWrap) {
   }
 }
 
-TEST(velodyne_decoder, RangeFilterCountsDroppedReturns) {
+TEST(Vlp16Decoder, RangeFilterCountsDroppedReturns) {
   auto spec = make_single_spec(0, 40);
   spec.distance_raw[0][0] = 0;       // no return
   spec.distance_raw[0][1] = 150;     // 0.30 m < 0.4
@@ -193,7 +193,7 @@ TEST(velodyne_decoder, RangeFilterCountsDroppedReturns) {
   EXPECT_NEAR(out.points[1].range, 130.0, 1e-4);
 }
 
-TEST(velodyne_decoder, ConfiguredModelWinsOverProductByte) {
+TEST(Vlp16Decoder, ConfiguredModelWinsOverProductByte) {
   auto spec = make_single_spec(0, 0);
   spec.distance_raw[0][15] = 5000;
   PacketPoints out;
@@ -226,7 +226,7 @@ TEST(velodyne_decoder, ConfiguredModelWinsOverProductByte) {
   EXPECT_FALSE(vlp16_model_from_product_id(0x28).has_value());
 }
 
-TEST(velodyne_decoder, UnknownReturnModeByteIsInferredFromAzimuthPairs) {
+TEST(Vlp16Decoder, UnknownReturnModeByteIsInferredFromAzimuthPairs) {
   auto spec = make_single_spec(0, 40, 0x00);
   const Vlp16Decoder decoder(wide_options());
   PacketPoints out;

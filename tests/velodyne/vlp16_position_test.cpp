@@ -16,7 +16,7 @@ namespace {
 constexpr std::string_view kRmc =
     "$GPRMC,214106,A,3707.8178,N,12139.2690,W,010.3,188.2,230715,013.8,E,D*05\r\n";
 
-TEST(velodyne_position, RoundTripWithRealRmcSentence) {
+TEST(Vlp16Position, RoundTripWithRealRmcSentence) {
   const auto bytes = encode_vlp16_position_packet(2'467'110'195U, 2, kRmc);
   EXPECT_EQ(bytes[206], '$');
   const auto r = decode_vlp16_position_packet(bytes);
@@ -42,7 +42,7 @@ TEST(velodyne_position, RoundTripWithRealRmcSentence) {
   EXPECT_EQ(r->timestamp_us / 60'000'000U, f.minute);
 }
 
-TEST(velodyne_position, ChecksumIsValidated) {
+TEST(Vlp16Position, ChecksumIsValidated) {
   std::string bad(kRmc);
   bad[bad.size() - 3] = '6';  // *06
   const auto r = decode_vlp16_position_packet(encode_vlp16_position_packet(5, 1, bad));
@@ -56,7 +56,7 @@ TEST(velodyne_position, ChecksumIsValidated) {
   EXPECT_EQ(parse_nmea_sentence("$GPRMC,214106,A").status, NmeaStatus::kMissingChecksum);
 }
 
-TEST(velodyne_position, GgaIsTolerated) {
+TEST(Vlp16Position, GgaIsTolerated) {
   const std::string gga =
       make_nmea_sentence("GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,");
   EXPECT_EQ(gga.substr(gga.size() - 5), "*47\r\n");  // checksum computed independently
@@ -75,7 +75,7 @@ TEST(velodyne_position, GgaIsTolerated) {
   EXPECT_NEAR(p.fix.longitude_deg, 11.516666667, 1e-9);
 }
 
-TEST(velodyne_position, NoFixAndOtherSentences) {
+TEST(Vlp16Position, NoFixAndOtherSentences) {
   auto p = parse_nmea_sentence(make_nmea_sentence("GPRMC,000012,V,,,,,,,010100,,"));
   ASSERT_EQ(p.status, NmeaStatus::kOk);
   EXPECT_FALSE(p.fix.valid);
@@ -92,7 +92,7 @@ TEST(velodyne_position, NoFixAndOtherSentences) {
   EXPECT_EQ(parse_nmea_sentence("").status, NmeaStatus::kAbsent);
 }
 
-TEST(velodyne_position, EmptySentenceWrongSizeAndPps) {
+TEST(Vlp16Position, EmptySentenceWrongSizeAndPps) {
   auto r = decode_vlp16_position_packet(encode_vlp16_position_packet(42, 0, ""));
   ASSERT_TRUE(r.has_value());
   EXPECT_EQ(r->nmea_status, NmeaStatus::kAbsent);

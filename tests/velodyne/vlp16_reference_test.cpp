@@ -170,7 +170,7 @@ Match match_point(const RefPoint& r, const RingIndex& idx) {
   return m;
 }
 
-TEST(velodyne_reference, NebulaDualScanMatchesWithin2cm) {
+TEST(Vlp16Reference, NebulaDualScanMatchesWithin2cm) {
   LINS_REQUIRE_SHARED_FILE(pcap, "velodyne/nebula_vlp16_dual_8rot.CONVERTED.pcap");
   LINS_REQUIRE_SHARED_FILE(pcd,
                            "velodyne/nebula_vlp16_dual_reference_scan_1673400472138016708.pcd");
@@ -301,7 +301,7 @@ std::vector<std::vector<LidarPoint>> veloview_frames(const test::CaptureFile& ca
   return frames;
 }
 
-TEST(velodyne_reference, VeloViewFramesAndPoints) {
+TEST(Vlp16Reference, VeloViewFramesAndPoints) {
   LINS_REQUIRE_SHARED_FILE(pcap, "velodyne/veloview_vlp16_1200rpm_51rot.pcap");
   LINS_REQUIRE_SHARED_FILE(expected, "velodyne/veloview_vlp16_1200rpm_51rot.expected.txt");
   const auto e = read_veloview_expected(expected);

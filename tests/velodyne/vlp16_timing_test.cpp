@@ -11,7 +11,7 @@
 namespace lins {
 namespace {
 
-TEST(velodyne_timing, WorkedExamplesSingleReturn) {
+TEST(Vlp16Timing, WorkedExamplesSingleReturn) {
   EXPECT_EQ(kVlp16Timing.offset_ns(0, 0, false), 0);
   EXPECT_EQ(kVlp16Timing.offset_ns(0, 15, false), 34'560);
   EXPECT_EQ(kVlp16Timing.offset_ns(0, 16, false), 55'296);
@@ -19,7 +19,7 @@ TEST(velodyne_timing, WorkedExamplesSingleReturn) {
   EXPECT_EQ(kVlp16Timing.offset_ns(11, 31, false), 1'306'368);
 }
 
-TEST(velodyne_timing, WorkedExamplesDualReturn) {
+TEST(Vlp16Timing, WorkedExamplesDualReturn) {
   EXPECT_EQ(kVlp16Timing.offset_ns(5, 20, true), 285'696);
   EXPECT_EQ(kVlp16Timing.offset_ns(11, 31, true), 642'816);
   // Blocks 2k and 2k+1 are the same firings.
@@ -30,7 +30,7 @@ TEST(velodyne_timing, WorkedExamplesDualReturn) {
   }
 }
 
-TEST(velodyne_timing, SequencesAreEvenlySpacedAndIncreasing) {
+TEST(Vlp16Timing, SequencesAreEvenlySpacedAndIncreasing) {
   for (std::size_t b = 0; b < 12; ++b) {
     for (std::size_t r = 1; r < 32; ++r) {
       const auto gap =
@@ -43,7 +43,7 @@ TEST(velodyne_timing, SequencesAreEvenlySpacedAndIncreasing) {
   EXPECT_EQ(kVlp16DualPacketPeriodNs, 663'552U);
 }
 
-TEST(velodyne_calibration, Vlp16AnglesOffsetsAndRings) {
+TEST(Vlp16Calibration, Vlp16AnglesOffsetsAndRings) {
   const auto cal = vlp16_factory_calibration(LidarModel::kVlp16);
   EXPECT_NEAR(cal.lasers[0].elevation_rad * 180.0 / std::numbers::pi, -15.0, 1e-12);
   EXPECT_NEAR(cal.lasers[7].elevation_rad * 180.0 / std::numbers::pi, 7.0, 1e-12);
@@ -65,7 +65,7 @@ TEST(velodyne_calibration, Vlp16AnglesOffsetsAndRings) {
   EXPECT_EQ(cal.lasers[14].ring, 7);
 }
 
-TEST(velodyne_calibration, HiResThirdsOfADegree) {
+TEST(Vlp16Calibration, HiResThirdsOfADegree) {
   const auto cal = vlp16_factory_calibration(LidarModel::kVlp16HiRes);
   EXPECT_EQ(cal.model, LidarModel::kVlp16HiRes);
   // Manual prints two decimals: tolerate +-0.005 deg.
@@ -78,7 +78,7 @@ TEST(velodyne_calibration, HiResThirdsOfADegree) {
   EXPECT_DOUBLE_EQ(cal.lasers[0].vertical_offset_m, 0.0074);
 }
 
-TEST(velodyne_calibration, GeometryIsAscendingByRing) {
+TEST(Vlp16Calibration, GeometryIsAscendingByRing) {
   for (const auto model : {LidarModel::kVlp16, LidarModel::kVlp16HiRes}) {
     const auto g = vlp16_geometry(vlp16_factory_calibration(model), 1200.F);
     EXPECT_EQ(g.rings, 16);
@@ -91,7 +91,7 @@ TEST(velodyne_calibration, GeometryIsAscendingByRing) {
   }
 }
 
-TEST(velodyne_calibration, CustomCalibrationRanksAndRejectsDuplicates) {
+TEST(Vlp16Calibration, CustomCalibrationRanksAndRejectsDuplicates) {
   std::array<double, 16> elevation{};
   std::array<double, 16> offsets{};
   for (std::size_t i = 0; i < 16; ++i) {
