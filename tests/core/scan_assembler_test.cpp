@@ -128,7 +128,7 @@ TEST_P(ScanAssemblerCut, CutsAtPointLevelAtAnyRpm) {
   EXPECT_GT(split, 0U);
 }
 
-INSTANTIATE_TEST_SUITE_P(LidarClockRpm, ScanAssemblerCut,
+INSTANTIATE_TEST_SUITE_P(Rpm, ScanAssemblerCut,
                          ::testing::Values(std::make_tuple(600.0, 0.0, false),
                                            std::make_tuple(1200.0, 90.0, false),
                                            std::make_tuple(300.0, 359.5, false),
