@@ -2,7 +2,7 @@
 if(LINS_BUILD_TESTS)
   lins_add_gtest(robosense_test
     SOURCES rs16_time_test.cpp rs16_difop_test.cpp rs16_msop_test.cpp rs16_msop_input_test.cpp
-            rs16_driver_test.cpp
+            rs16_decoder_test.cpp
     LIBS lins_robosense lins_alloc_counter)
 endif()
 

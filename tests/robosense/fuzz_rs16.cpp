@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <cstdlib>
 
-#include "drivers/robosense/rs16_decoder.hpp"
+#include "drivers/robosense/rs16_msop.hpp"
 #include "drivers/robosense/rs16_encoder.hpp"
 
 namespace {

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "drivers/robosense/rs16_decoder.hpp"
+#include "drivers/robosense/rs16_msop.hpp"
 #include "drivers/robosense/rs16_encoder.hpp"
 #include "tests/robosense/rs16_test_scene.hpp"
 

@@ -5,7 +5,7 @@
 #include <array>
 #include <cmath>
 
-#include "drivers/robosense/rs16_decoder.hpp"
+#include "drivers/robosense/rs16_msop.hpp"
 #include "drivers/robosense/rs16_encoder.hpp"
 #include "tests/robosense/rs16_test_scene.hpp"
 

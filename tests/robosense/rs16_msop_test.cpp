@@ -8,7 +8,7 @@
 #include <numbers>
 #include <vector>
 
-#include "drivers/robosense/rs16_decoder.hpp"
+#include "drivers/robosense/rs16_msop.hpp"
 #include "drivers/robosense/rs16_encoder.hpp"
 #include "drivers/robosense/rs16_time.hpp"
 #include "tests/robosense/rs16_test_scene.hpp"

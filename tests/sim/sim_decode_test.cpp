@@ -8,7 +8,7 @@
 #include <map>
 
 #include "drivers/robosense/rs16_calibration.hpp"
-#include "drivers/robosense/rs16_decoder.hpp"
+#include "drivers/robosense/rs16_msop.hpp"
 #include "drivers/velodyne/nmea.hpp"
 #include "drivers/velodyne/vlp16_decoder.hpp"
 #include "drivers/velodyne/vlp16_position.hpp"

@@ -8,7 +8,7 @@
 #include <memory>
 #include <optional>
 
-#include "drivers/robosense/rs16_driver.hpp"
+#include "drivers/robosense/rs16_decoder.hpp"
 #include "drivers/velodyne/vlp16_decoder.hpp"
 #include "lins/common/bytes.hpp"
 #include "lins/common/lidar_types.hpp"

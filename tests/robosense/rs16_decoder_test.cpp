@@ -1,5 +1,5 @@
 // Rs16Decoder: the stateful stage's counters and calibration updates over a packet sequence.
-#include "drivers/robosense/rs16_driver.hpp"
+#include "drivers/robosense/rs16_decoder.hpp"
 
 #include <gtest/gtest.h>
 
