@@ -55,9 +55,9 @@ struct TimedImu {
   std::int64_t ready_ns = 0;
 };
 
-class Pipeline {
+class ThreadedPipeline {
  public:
-  Pipeline(const Config& c, const PipelineOptions& o, io::Source& lidar, io::Source& imu,
+  ThreadedPipeline(const Config& c, const PipelineOptions& o, io::Source& lidar, io::Source& imu,
            const PipelineSinks& sinks, const std::atomic<bool>& stop)
       : opt_(o),
         lidar_src_(lidar),
@@ -406,7 +406,7 @@ void run_threaded_pipeline(const Config& config, const PipelineOptions& options,
                            io::Source& imu, const PipelineSinks& sinks,
                            const std::atomic<bool>& stop, RunStats& stats,
                            const std::function<void(const EstimationChain&)>& at_end) {
-  auto p = std::make_unique<Pipeline>(config, options, lidar, imu, sinks, stop);
+  auto p = std::make_unique<ThreadedPipeline>(config, options, lidar, imu, sinks, stop);
   p->run(stats, at_end);
 }
 
