@@ -122,6 +122,20 @@ bool save_map(const EstimationChain& chain, const std::filesystem::path& path) {
   }
 }
 
+/// The run's counters as `path` (written to NAME.tmp and renamed). False (logged) on failure.
+bool save_stats(const RunStats& stats, const std::filesystem::path& path) {
+  try {
+    AtomicFile f(path);
+    const std::string json = stats.to_json();
+    f.write(json.data(), json.size());
+    f.commit();
+    return true;
+  } catch (const std::exception& e) {
+    spdlog::error("linsd: writing the run's counters failed: {}", e.what());
+    return false;
+  }
+}
+
 }  // namespace
 
 int run_live(const CliOptions& o, const Config& c) {
@@ -155,10 +169,10 @@ int run_live(const CliOptions& o, const Config& c) {
                c.output.destination, c.output.format);
   notifier.ready();
   // mapping.map_path, relative to the state directory (an absolute path is taken as it is).
+  std::filesystem::path state_dir;
+  if (const char* d = std::getenv("STATE_DIRECTORY")) state_dir = d;
   std::filesystem::path map_file;
-  if (const char* d = std::getenv("STATE_DIRECTORY")) {
-    if (*d != '\0') map_file = std::filesystem::path(d) / c.mapping.map_path;
-  }
+  if (!state_dir.empty()) map_file = state_dir / c.mapping.map_path;
   if (!c.mapping.enabled) {
     spdlog::info("linsd: mapping.enabled is false: no map-refined odometry, no map to save");
   } else if (map_file.empty()) {
@@ -188,6 +202,8 @@ int run_live(const CliOptions& o, const Config& c) {
     spdlog::info("linsd: stop requested by signal {} ({})", sig, sigabbrev_np(sig));
   }
   spdlog::info("linsd: stopped: {}", stats.summary());
+  // The same counters as a replay's stats.json (drops, reconnects, statuses), for the record.
+  if (!state_dir.empty()) saved = save_stats(stats, state_dir / "stats.json") && saved;
   return saved ? 0 : 1;
 }
 

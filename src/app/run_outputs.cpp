@@ -73,11 +73,13 @@ void add_source_counters(RunStats& s, const std::string& prefix, const io::Sourc
 
 void SourceCounterLog::maybe_log(const io::SourceStats& st,
                                  std::chrono::steady_clock::time_point now) {
-  if (now < next_) return;
-  const bool changed = st.filtered != last_.filtered || st.oversize != last_.oversize ||
+  // A device lost or back is logged at once (its rate is bounded by the serial source's reopen
+  // interval); drop counters at most once per period.
+  const bool link = st.disconnects != last_.disconnects || st.reconnects != last_.reconnects;
+  if (now < next_ && !link) return;
+  const bool changed = link || st.filtered != last_.filtered || st.oversize != last_.oversize ||
                        st.truncated != last_.truncated || st.fragments != last_.fragments ||
-                       st.malformed != last_.malformed || st.errors != last_.errors ||
-                       st.disconnects != last_.disconnects || st.reconnects != last_.reconnects;
+                       st.malformed != last_.malformed || st.errors != last_.errors;
   if (!changed) return;
   next_ = now + period_;
   spdlog::warn(

@@ -48,8 +48,9 @@ void add_frontend_counters(RunStats& s, const LidarFrontEnd& lidar, const ImuFro
 /// .malformed, .errors, .disconnects, .reconnects of one input (io::SourceStats).
 void add_source_counters(RunStats& s, const std::string& prefix, const io::SourceStats& stats);
 
-/// Logs an input's drop and reconnect counters at most once per `period` and only when one
-/// changed since the last line ("source lidar udp:...: filtered 12 (+12), oversize 0, ...").
+/// Logs an input's drop and reconnect counters when one changed since the last line ("source
+/// lidar udp:...: filtered 12 (+12), oversize 0, ..."): at most once per `period`, except that a
+/// change of disconnects / reconnects (a serial device lost or back) is logged at once.
 /// Called by the thread that reads the source, so it reads the counters without a race.
 class SourceCounterLog {
  public:

@@ -58,6 +58,7 @@ std::optional<pipeline::StatusMessage> SensorWatch::poll(TimeNs now, TimeNs last
   m.time = realtime_ns();
   m.imu_silent_ms = silent_ms(last_pose_, now);
   m.lidar_silent_ms = silent_ms(last_lidar, now);
+  m.imu_reconnects = static_cast<std::uint8_t>(std::min<std::uint64_t>(imu_reconnects_, 255));
   m.sensors = static_cast<std::uint8_t>(
       (m.imu_silent_ms < kSilentNs / kNsPerMs ? pipeline::kStatusSensorImu : 0) |
       (m.lidar_silent_ms < kSilentNs / kNsPerMs ? pipeline::kStatusSensorLidar : 0));

@@ -4,6 +4,7 @@
 // the IMU and the lidar is logged with its duration. No allocation except in the log lines.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 
 #include "lins/common/time.hpp"
@@ -21,6 +22,8 @@ class SensorWatch {
 
   /// A pose went out at `now` (an IMU sample was processed).
   void on_pose(TimeNs now) noexcept;
+  /// The IMU source's reconnect count (io::SourceStats::reconnects), sent in the status message.
+  void set_imu_reconnects(std::uint64_t n) noexcept { imu_reconnects_ = n; }
   /// Logs losses and recoveries; returns a status message when one is due (no pose for a
   /// status period). `last_lidar` = steady ns of the newest lidar datagram, 0 = none yet.
   [[nodiscard]] std::optional<pipeline::StatusMessage> poll(TimeNs now, TimeNs last_lidar);
@@ -36,6 +39,7 @@ class SensorWatch {
   TimeNs last_pose_ = 0;  ///< 0 = no pose yet
   TimeNs last_status_ = 0;
   TimeNs last_lidar_seen_ = 0;
+  std::uint64_t imu_reconnects_ = 0;
   Silence imu_;
   Silence lidar_;
 };

@@ -153,6 +153,7 @@ class Pipeline {
     while (!stopping()) {
       const io::ReadStatus st = imu_src_.read(r, 100ms);
       imu_log.maybe_log(imu_src_.stats(), std::chrono::steady_clock::now());
+      imu_reconnects_.store(imu_src_.stats().reconnects, std::memory_order_relaxed);
       if (st == io::ReadStatus::kEndOfStream) break;
       if (st != io::ReadStatus::kOk) continue;
       if (opt_.on_imu_record) opt_.on_imu_record(r, imu_fe_);
@@ -331,6 +332,7 @@ class Pipeline {
   /// Live: no pose for a status period -> a status datagram (and sensor losses logged).
   void publish_status(SensorWatch& watch) {
     const TimeNs now = steady_ns();
+    watch.set_imu_reconnects(imu_reconnects_.load(std::memory_order_relaxed));
     const auto status = watch.poll(now, last_lidar_ns_.load(std::memory_order_relaxed));
     if (status && sinks_.publisher != nullptr) (void)sinks_.publisher->publish_status(*status, now);
   }
@@ -389,6 +391,7 @@ class Pipeline {
   std::atomic<bool> map_done_{false};
   std::atomic<bool> depth_report_due_{false};  ///< set by the estimator, logged by mapping
   std::atomic<TimeNs> last_lidar_ns_{0};       // steady ns of the newest lidar datagram
+  std::atomic<std::uint64_t> imu_reconnects_{0};  // the IMU source's reconnects (imu_rx writes)
   TimeNs start_ns_ = steady_ns();              // sources open, threads about to start
   std::atomic<TimeNs> imu_watermark_{0};       // newest IMU sample the estimator has taken
   std::uint64_t mapping_skipped_ = 0;          // estimator thread only

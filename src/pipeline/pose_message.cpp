@@ -100,7 +100,7 @@ void encode_status_message(const StatusMessage& msg, StatusMessageBytes& out) no
   b[o::kVersion] = kPoseProtocolVersion;
   b[o::kState] = static_cast<std::uint8_t>(msg.state);
   b[o::kSensors] = msg.sensors;
-  b[o::kReserved] = 0;
+  b[o::kImuReconnects] = msg.imu_reconnects;
   store_le<std::uint32_t>(b, o::kSequence, msg.sequence);
   store_le<std::int64_t>(b, o::kTimestamp, msg.time);
   store_le<std::uint32_t>(b, o::kImuSilent, msg.imu_silent_ms);
@@ -125,6 +125,7 @@ Expected<StatusMessage, PoseDecodeError> decode_status_message(ByteSpan data) no
   m.time = load_le<std::int64_t>(data, o::kTimestamp);
   m.imu_silent_ms = load_le<std::uint32_t>(data, o::kImuSilent);
   m.lidar_silent_ms = load_le<std::uint32_t>(data, o::kLidarSilent);
+  m.imu_reconnects = data[o::kImuReconnects];
   return m;
 }
 

@@ -132,6 +132,7 @@ TEST(pipeline_status_message, RoundTripAndPoseReadersSkipIt) {
   m.time = 1'700'000'000'123'456'789LL;
   m.imu_silent_ms = 1234;
   m.lidar_silent_ms = kSilentNever;
+  m.imu_reconnects = 3;
   StatusMessageBytes b{};
   encode_status_message(m, b);
   const auto d = decode_status_message(ByteSpan(b));
@@ -142,6 +143,7 @@ TEST(pipeline_status_message, RoundTripAndPoseReadersSkipIt) {
   EXPECT_EQ(d->time, m.time);
   EXPECT_EQ(d->imu_silent_ms, m.imu_silent_ms);
   EXPECT_EQ(d->lidar_silent_ms, m.lidar_silent_ms);
+  EXPECT_EQ(d->imu_reconnects, 3);
   EXPECT_EQ(decode_pose_message(ByteSpan(b)).error(), PoseDecodeError::kTooShort);
   EXPECT_FALSE(looks_like_pose_message(ByteSpan(b)));
   for (std::size_t i = 0; i < b.size(); ++i) {

@@ -25,6 +25,7 @@ if(TARGET lins-sim AND TARGET linsd AND TARGET lins-eval AND TARGET lins-decode)
       counters_test.cpp
       mapping_switch_test.cpp
       live_loss_test.cpp
+      fake_imu.cpp
     LIBS lins_io lins_velodyne lins_xsens lins_pipeline util)
   target_compile_definitions(reliability_test PRIVATE
     LINS_SIM_EXE="$<TARGET_FILE:lins-sim>"

@@ -14,10 +14,12 @@
 #include <cstdlib>
 #include <string>
 #include <thread>
+#include <system_error>
 #include <vector>
 
 #include "lins/pipeline/pose_message.hpp"
 #include "tests/reliability/daemon_process.hpp"
+#include "tests/reliability/fake_imu.hpp"
 #include "tests/reliability/reliability_support.hpp"
 
 namespace lins::reliability {
@@ -130,6 +132,71 @@ TEST(ReliabilityLiveLoss, LidarStopsAfterStreamingIsLoggedAndLeavesTracking) {
              std::to_string(during.tracking) + " imu-only " + std::to_string(during.imu_only) +
              ", tracking after " + std::to_string(after.tracking) + "; logged lost after " +
              std::to_string(lost_s) + " s, again after " + std::to_string(again_s) + " s");
+}
+
+/// Points `link` at `target` in one rename (the daemon never sees a missing link mid-change).
+void repoint(const fs::path& link, const std::string& target) {
+  const fs::path tmp = link.string() + ".new";
+  std::error_code ec;
+  fs::remove(tmp, ec);
+  fs::create_symlink(target, tmp);
+  fs::rename(tmp, link);
+}
+
+TEST(ReliabilityLiveLoss, SerialImuReconnectIsCountedAndReported) {
+  FakeImu imu;
+  ASSERT_FALSE(imu.path().empty()) << "no pseudo-terminal";
+  const fs::path dir = fresh_dir("LiveSerialReconnect");
+  fs::create_directories(dir / "state");
+  const fs::path device = dir / "imu-tty";  // as /dev/serial/by-id/...: follows the device
+  repoint(device, imu.path());
+  LoopbackUdpSocket sink;
+  const fs::path cfg = write_loopback_run_config(dir, device.string(), sink.port());
+  ChildProcess d({LINSD_EXE, "run", "-c", cfg.string()}, dir / "linsd.log",
+                 {"STATE_DIRECTORY=" + (dir / "state").string()});
+  ASSERT_TRUE(d.started());
+  std::thread device_side([&] {
+    std::this_thread::sleep_for(700ms);
+    imu.stream(1000ms);
+    imu.unplug();  // the USB adapter is pulled out
+    std::this_thread::sleep_for(1200ms);
+    if (imu.plug()) repoint(device, imu.path());  // and plugged in again
+    std::this_thread::sleep_for(900ms);           // reopened within the 500 ms retry
+    imu.stream(1000ms);
+    // then silent: status messages again, now with the reconnect
+  });
+  const auto datagrams = sink.collect(5600ms);
+  device_side.join();
+  d.signal(SIGTERM);
+  EXPECT_EQ(d.wait(3000ms).code, 0);
+  const std::string log = read_text(dir / "linsd.log");
+
+  EXPECT_NE(log.find("device back, reopened (1 reconnects)"), std::string::npos) << log;
+  // The periodic source line at once (not a minute later), and the end-of-run counters.
+  EXPECT_NE(log.find("disconnects 1, reconnects 1 (+1)"), std::string::npos) << log;
+  EXPECT_NE(log.find("  source.imu.reconnects: 1\n"), std::string::npos) << log;
+  const auto stats = read_stats(dir / "state" / "stats.json");
+  EXPECT_EQ(stat(stats, "counters.source.imu.reconnects"), 1.0);
+  EXPECT_EQ(stat(stats, "counters.source.imu.disconnects"), 1.0);
+
+  // The status messages: IMU lost without a reconnect while unplugged, then with one.
+  std::size_t poses = 0, lost_before = 0, after = 0;
+  bool went_back = false;
+  for (const auto& dg : datagrams) {
+    if (pipeline::decode_pose_message(ByteSpan(dg))) ++poses;
+    const auto m = pipeline::decode_status_message(ByteSpan(dg));
+    if (!m) continue;
+    if (m->imu_reconnects == 0 && m->state == pipeline::StreamState::kImuLost) ++lost_before;
+    if (m->imu_reconnects == 1) ++after;
+    went_back = went_back || (after > 0 && m->imu_reconnects == 0);
+  }
+  EXPECT_GT(poses, 150U) << log;
+  EXPECT_GE(lost_before, 9U) << "status messages while unplugged\n" << log;
+  EXPECT_GE(after, 5U) << "status messages after the reconnect\n" << log;
+  EXPECT_FALSE(went_back);
+  record("SerialImuReconnectIsCountedAndReported",
+         std::to_string(poses) + " poses; status messages: " + std::to_string(lost_before) +
+             " imu-lost with 0 reconnects, " + std::to_string(after) + " with 1");
 }
 
 }  // namespace

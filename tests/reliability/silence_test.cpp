@@ -3,21 +3,17 @@
 // HEARTBEAT STANDBY / CRITICAL), and every loss and recovery of the IMU is logged with its
 // duration. The daemon runs on loopback; the IMU is a pseudo-terminal the test writes MTData2
 // frames into (or no device at all).
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <pty.h>
 #include <signal.h>
-#include <unistd.h>
 
 #include <array>
 #include <chrono>
 #include <thread>
 
-#include "drivers/xsens/xbus_constants.hpp"
-#include "drivers/xsens/xbus_writer.hpp"
 #include "lins/pipeline/mavlink_odometry.hpp"
 #include "lins/pipeline/pose_message.hpp"
 #include "tests/reliability/daemon_process.hpp"
+#include "tests/reliability/fake_imu.hpp"
 #include "tests/reliability/reliability_support.hpp"
 
 namespace lins::reliability {
@@ -92,48 +88,6 @@ TEST(ReliabilitySilence, NoImuSendsMavlinkStandbyHeartbeatsAtTenHertz) {
   d.child->signal(SIGTERM);
   EXPECT_EQ(d.child->wait(3000ms).code, 0);
 }
-
-/// MTData2 frames (counter, SampleTimeFine, acceleration, rate of turn) written to a pty.
-class FakeImu {
- public:
-  FakeImu() {
-    std::array<char, 256> name{};
-    if (::openpty(&master_, &slave_, name.data(), nullptr, nullptr) == 0) path_ = name.data();
-  }
-  ~FakeImu() {
-    if (master_ >= 0) ::close(master_);
-    if (slave_ >= 0) ::close(slave_);
-  }
-  FakeImu(const FakeImu&) = delete;
-  FakeImu& operator=(const FakeImu&) = delete;
-  [[nodiscard]] const std::string& path() const { return path_; }
-
-  /// 100 Hz for `d` of wall time.
-  void stream(Clock::duration d) {
-    const auto end = Clock::now() + d;
-    auto next = Clock::now();
-    std::array<std::uint8_t, 256> frame{};
-    while (Clock::now() < end) {
-      xsens::MtData2Builder b;
-      (void)b.add_u16(xsens::xdi::kPacketCounter, counter_++);
-      (void)b.add_u32(xsens::xdi::kSampleTimeFine, fine_);
-      (void)b.add_vec3(xsens::xdi::kAcceleration, 0.0, 0.0, 9.81);
-      (void)b.add_vec3(xsens::xdi::kRateOfTurn, 0.0, 0.0, 0.0);
-      fine_ += 100;  // 10 kHz ticks: 10 ms
-      const std::size_t n = b.write_frame(MutableByteSpan(frame));
-      if (n > 0) (void)!::write(master_, frame.data(), n);
-      next += 10ms;
-      std::this_thread::sleep_until(next);
-    }
-  }
-
- private:
-  int master_ = -1;
-  int slave_ = -1;
-  std::string path_;
-  std::uint16_t counter_ = 0;
-  std::uint32_t fine_ = 0;
-};
 
 TEST(ReliabilitySilence, ImuLossAndRecoveryAreLoggedAndStatusSent) {
   FakeImu imu;

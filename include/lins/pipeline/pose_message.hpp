@@ -68,7 +68,7 @@ inline constexpr std::size_t kMagic = 0;        // 4 bytes "LNSS"
 inline constexpr std::size_t kVersion = 4;      // u8 1
 inline constexpr std::size_t kState = 5;        // u8 StreamState
 inline constexpr std::size_t kSensors = 6;      // u8 bit 0 IMU receiving, bit 1 lidar receiving
-inline constexpr std::size_t kReserved = 7;     // u8 0
+inline constexpr std::size_t kImuReconnects = 7;  // u8 serial reconnects of the IMU (saturating)
 inline constexpr std::size_t kSequence = 8;     // u32, the status messages' own counter
 inline constexpr std::size_t kTimestamp = 12;   // i64 ns, host CLOCK_REALTIME
 inline constexpr std::size_t kImuSilent = 20;   // u32 ms since the last IMU sample
@@ -94,6 +94,7 @@ struct StatusMessage {
   TimeNs time = 0;
   std::uint32_t imu_silent_ms = kSilentNever;
   std::uint32_t lidar_silent_ms = kSilentNever;
+  std::uint8_t imu_reconnects = 0;  ///< times the IMU's serial port was reopened, at most 255
 };
 
 using StatusMessageBytes = std::array<std::uint8_t, kStatusMessageSize>;
