@@ -26,7 +26,7 @@ if(TARGET lins-sim AND TARGET linsd AND TARGET lins-eval AND TARGET lins-decode)
       mapping_switch_test.cpp
       live_loss_test.cpp
       fake_imu.cpp
-    LIBS lins_io lins_velodyne lins_xsens lins_pipeline util)
+    LIBS lins_io lins_velodyne lins_xsens lins_pipeline lins_sim util)
   target_compile_definitions(reliability_test PRIVATE
     LINS_SIM_EXE="$<TARGET_FILE:lins-sim>"
     LINS_EVAL_EXE="$<TARGET_FILE:lins-eval>"

@@ -9,6 +9,8 @@
 
 #include "drivers/xsens/xbus_constants.hpp"
 #include "drivers/xsens/xbus_writer.hpp"
+#include "drivers/xsens/xsens_device_configurator.hpp"
+#include "tools/lins-sim/mti_emulator.hpp"
 
 namespace lins::reliability {
 
@@ -31,6 +33,27 @@ void FakeImu::stream(Clock::duration d) {
     next += 10ms;
     std::this_thread::sleep_until(next);
   }
+}
+
+std::uint64_t FakeImu::acknowledge_only(Clock::duration d) {
+  using namespace std::chrono_literals;
+  sim::MtiEmulator device(xsens::default_imu_outputs(400));
+  const int flags = ::fcntl(master_, F_GETFL);
+  (void)::fcntl(master_, F_SETFL, flags | O_NONBLOCK);
+  std::array<std::uint8_t, 512> host{};
+  const auto end = Clock::now() + d;
+  while (Clock::now() < end) {
+    const ssize_t n = ::read(master_, host.data(), host.size());
+    if (n > 0) {
+      device.on_host_bytes(ByteSpan(host.data(), static_cast<std::size_t>(n)));
+      const ByteSpan reply = device.take_output();
+      if (!reply.empty()) (void)!::write(master_, reply.data(), reply.size());
+    } else {
+      std::this_thread::sleep_for(5ms);
+    }
+  }
+  (void)::fcntl(master_, F_SETFL, flags);
+  return device.stats().commands;
 }
 
 void FakeImu::unplug() {

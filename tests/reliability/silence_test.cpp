@@ -89,6 +89,33 @@ TEST(ReliabilitySilence, NoImuSendsMavlinkStandbyHeartbeatsAtTenHertz) {
   EXPECT_EQ(d.child->wait(3000ms).code, 0);
 }
 
+TEST(ReliabilitySilence, DeviceThatAcknowledgesAndSendsNothingGetsStatusAtTenHertz) {
+  FakeImu imu;
+  ASSERT_FALSE(imu.path().empty()) << "no pseudo-terminal";
+  LoopbackUdpSocket sink;
+  const fs::path dir = fresh_dir("AcksThenNothing");
+  const fs::path cfg = write_loopback_run_config(dir, imu.path(), sink.port());
+  ChildProcess d({LINSD_EXE, "run", "-c", cfg.string(), "--set", "imu.configure_device=true"},
+                 dir / "linsd.log");
+  ASSERT_TRUE(d.started());
+  std::uint64_t commands = 0;
+  std::thread device([&imu, &commands] { commands = imu.acknowledge_only(3000ms); });
+  (void)sink.collect(800ms);  // start-up and configuration
+  const auto got = status_messages(sink.collect(2s));
+  device.join();
+  d.signal(SIGTERM);
+  EXPECT_EQ(d.wait(3000ms).code, 0);
+  const std::string log = read_text(dir / "linsd.log");
+  EXPECT_EQ(commands, 3U) << log;
+  EXPECT_NE(log.find("xsens: device configured (3 commands)"), std::string::npos) << log;
+  EXPECT_NE(log.find("imu: no data since the start"), std::string::npos) << log;
+  EXPECT_GE(got.size(), 18U) << "status messages in 2 s\n" << log;
+  for (const auto& m : got) EXPECT_EQ(m.state, pipeline::StreamState::kNoImuYet);
+  record("DeviceThatAcknowledgesAndSendsNothingGetsStatusAtTenHertz",
+         std::to_string(commands) + " commands acknowledged, " + std::to_string(got.size()) +
+             " status messages in 2 s");
+}
+
 TEST(ReliabilitySilence, ImuLossAndRecoveryAreLoggedAndStatusSent) {
   FakeImu imu;
   ASSERT_FALSE(imu.path().empty()) << "no pseudo-terminal";
