@@ -37,3 +37,10 @@ if(TARGET lins-sim AND TARGET linsd AND TARGET lins-eval AND TARGET lins-decode)
 else()
   message(STATUS "reliability_test: needs lins-sim, linsd, lins-eval and lins-decode; not built")
 endif()
+
+# fuzz_replay (LINS_BUILD_FUZZERS=ON with clang): a pcap + IMU log pair through run_replay(), the
+# function `linsd replay --deterministic` calls (lins_app). Seeds: fuzz_replay_corpus/.
+if(TARGET lins_io AND TARGET lins_estimator AND TARGET lins_mapping AND TARGET lins_fusion
+   AND TARGET lins_velodyne AND TARGET lins_robosense AND TARGET lins_xsens)
+  lins_add_fuzzer(fuzz_replay SOURCES fuzz_replay.cpp LIBS lins_app)
+endif()
