@@ -26,6 +26,7 @@ XLOG_RECORD_HEADER = 12
 SEEDS = [
     ("still_start_xlog", ["--seed", "3", "--still", "0.3"], 0.0, 0.42, 5, "xlog", True),
     ("still_start_mtb_nomap", ["--seed", "3", "--still", "0.3"], 0.0, 0.42, 5, "mtb", False),
+    ("short_moving_xlog", ["--seed", "3", "--still", "0.3"], 0.6, 0.22, 5, "xlog", True),
     ("moving_dual_xlog", ["--seed", "4", "--still", "0.3", "--return", "dual"], 0.8, 0.42, 10,
      "xlog", True),
 ]
