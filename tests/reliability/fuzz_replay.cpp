@@ -57,7 +57,7 @@ const lins::Config& fuzz_config(bool mapping) {
 }
 
 const fs::path& scratch_dir() {
-  // /dev/shm when present: three files are rewritten for every input.
+  // /dev/shm when present: the inputs and outputs are rewritten for every input. Removed at exit.
   static const fs::path dir = [] {
     const fs::path base = ::access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp";
     fs::path d = base / ("lins_fuzz_replay_" + std::to_string(::getpid()));
@@ -74,16 +74,26 @@ bool write_file(const fs::path& path, const std::uint8_t* data, std::size_t size
   return std::fclose(f) == 0 && ok;
 }
 
-void quiet_logs() {
+void remove_scratch_dir() {
+  std::error_code ec;
+  fs::remove_all(scratch_dir(), ec);
+}
+
+/// Once: logs off (a replay logs its summary), the scratch directory made and removed at exit
+/// (registered after it is constructed, so the handler runs before its destructor).
+bool set_up() {
   spdlog::set_level(spdlog::level::off);
   lins::io::io_logger().set_level(spdlog::level::off);
+  (void)scratch_dir();
+  std::atexit(remove_scratch_dir);
+  return true;
 }
 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const bool quiet = (quiet_logs(), true);
-  (void)quiet;
+  static const bool ready = set_up();
+  (void)ready;
   if (size < 4) return 0;
   const std::size_t declared = static_cast<std::size_t>(data[0]) | (std::size_t{data[1]} << 8) |
                                (std::size_t{data[2]} << 16) | (std::size_t{data[3] & 0x7FU} << 24);
