@@ -13,8 +13,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <string>
-#include <thread>
 #include <system_error>
+#include <thread>
 #include <vector>
 
 #include "lins/pipeline/pose_message.hpp"
@@ -75,22 +75,24 @@ TEST(ReliabilityLiveLoss, LidarStopsAfterStreamingIsLoggedAndLeavesTracking) {
   ASSERT_TRUE(data_port != 0 && aux_port != 0 && sink.port() != 0);
   const std::string blackout =
       std::to_string(kBlackoutStart) + ":" + std::to_string(kBlackoutLength);
-  ChildProcess sim({LINS_SIM_EXE, "--scene", "city", "--seconds", std::to_string(kDriveSeconds),
-                    "--seed", "1", "--lidar-blackout", blackout, "--live", "--live-lidar-port",
-                    std::to_string(data_port), "--live-aux-port", std::to_string(aux_port),
-                    "--live-lead", std::to_string(kLeadSeconds), "--live-config", (dir / "live.yaml").string()},
-                   dir / "sim.log");
+  ChildProcess sim(
+      {LINS_SIM_EXE, "--scene", "city", "--seconds", std::to_string(kDriveSeconds), "--seed", "1",
+       "--lidar-blackout", blackout, "--live", "--live-lidar-port", std::to_string(data_port),
+       "--live-aux-port", std::to_string(aux_port), "--live-lead", std::to_string(kLeadSeconds),
+       "--live-config", (dir / "live.yaml").string()},
+      dir / "sim.log");
   ASSERT_TRUE(sim.started());
   const auto deadline = Clock::now() + 20s;
-  while (!fs::exists(dir / "live.yaml") && Clock::now() < deadline) std::this_thread::sleep_for(20ms);
+  while (!fs::exists(dir / "live.yaml") && Clock::now() < deadline)
+    std::this_thread::sleep_for(20ms);
   ASSERT_TRUE(fs::exists(dir / "live.yaml")) << read_text(dir / "sim.log");
   ChildProcess linsd({LINSD_EXE, "run", "-c", (dir / "live.yaml").string(), "--set",
                       "output.destination=\"127.0.0.1:" + std::to_string(sink.port()) + "\""},
                      dir / "linsd.log");
   ASSERT_TRUE(linsd.started());
   // The data starts at the whole second after the lead; collect until the drive was played.
-  const auto datagrams = sink.collect(std::chrono::milliseconds(
-      static_cast<int>((kLeadSeconds + kDriveSeconds + 2.0) * 1000.0)));
+  const auto datagrams = sink.collect(
+      std::chrono::milliseconds(static_cast<int>((kLeadSeconds + kDriveSeconds + 2.0) * 1000.0)));
   EXPECT_EQ(sim.wait(30s).code, 0) << read_text(dir / "sim.log");
   linsd.signal(SIGTERM);
   EXPECT_EQ(linsd.wait(5000ms).code, 0);
@@ -108,10 +110,10 @@ TEST(ReliabilityLiveLoss, LidarStopsAfterStreamingIsLoggedAndLeavesTracking) {
   // Before the blackout the stream is tracking; 0.5 s after the last estimate the predictor
   // publishes IMU-only, never tracking, until the lidar is back; then tracking again.
   const StatusCounts before = statuses(poses, data_start, kBlackoutStart - 1.5, kBlackoutStart);
-  const StatusCounts during = statuses(poses, data_start, kBlackoutStart + 1.0,
-                                       kBlackoutStart + kBlackoutLength);
-  const StatusCounts after = statuses(poses, data_start, kBlackoutStart + kBlackoutLength + 1.5,
-                                      kDriveSeconds);
+  const StatusCounts during =
+      statuses(poses, data_start, kBlackoutStart + 1.0, kBlackoutStart + kBlackoutLength);
+  const StatusCounts after =
+      statuses(poses, data_start, kBlackoutStart + kBlackoutLength + 1.5, kDriveSeconds);
   EXPECT_GT(before.tracking, 400U) << "tracking poses in the 1.5 s before the blackout\n" << log;
   EXPECT_EQ(during.tracking, 0U) << log;
   EXPECT_GT(during.imu_only, 300U) << "IMU-only poses in the blackout's last second\n" << log;
