@@ -1,8 +1,8 @@
 // libFuzzer target over the whole replay path: the input is split into a pcap capture and an
 // IMU log (.xlog or raw .mtb, told apart by the magic as linsd does) and run through
 // run_replay() with --deterministic, the function `linsd replay --deterministic` calls, with a
-// small configuration (small scan buffers and pools, a short start-up) so that one input takes
-// milliseconds.
+// small configuration (small scan buffers and pools, a short start-up): a seed (four scans)
+// takes about 0.3 s of CPU under ASan + UBSan, most of it the filter and the map.
 //
 // Input layout: a u32 little-endian word (bits 0-30: length N of the pcap part; bit 31 set:
 // mapping.enabled false, which skips the map's start-up and refinement), N bytes of pcap, then
