@@ -3,21 +3,17 @@
 // HEARTBEAT STANDBY / CRITICAL), and every loss and recovery of the IMU is logged with its
 // duration. The daemon runs on loopback; the IMU is a pseudo-terminal the test writes MTData2
 // frames into (or no device at all).
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <pty.h>
 #include <signal.h>
-#include <unistd.h>
 
 #include <array>
 #include <chrono>
 #include <thread>
 
-#include "drivers/xsens/xbus_constants.hpp"
-#include "drivers/xsens/xbus_writer.hpp"
 #include "lins/pipeline/mavlink_odometry.hpp"
 #include "lins/pipeline/pose_message.hpp"
 #include "tests/reliability/daemon_process.hpp"
+#include "tests/reliability/fake_imu.hpp"
 #include "tests/reliability/reliability_support.hpp"
 
 namespace lins::reliability {
@@ -93,47 +89,32 @@ TEST(ReliabilitySilence, NoImuSendsMavlinkStandbyHeartbeatsAtTenHertz) {
   EXPECT_EQ(d.child->wait(3000ms).code, 0);
 }
 
-/// MTData2 frames (counter, SampleTimeFine, acceleration, rate of turn) written to a pty.
-class FakeImu {
- public:
-  FakeImu() {
-    std::array<char, 256> name{};
-    if (::openpty(&master_, &slave_, name.data(), nullptr, nullptr) == 0) path_ = name.data();
-  }
-  ~FakeImu() {
-    if (master_ >= 0) ::close(master_);
-    if (slave_ >= 0) ::close(slave_);
-  }
-  FakeImu(const FakeImu&) = delete;
-  FakeImu& operator=(const FakeImu&) = delete;
-  [[nodiscard]] const std::string& path() const { return path_; }
-
-  /// 100 Hz for `d` of wall time.
-  void stream(Clock::duration d) {
-    const auto end = Clock::now() + d;
-    auto next = Clock::now();
-    std::array<std::uint8_t, 256> frame{};
-    while (Clock::now() < end) {
-      xsens::MtData2Builder b;
-      (void)b.add_u16(xsens::xdi::kPacketCounter, counter_++);
-      (void)b.add_u32(xsens::xdi::kSampleTimeFine, fine_);
-      (void)b.add_vec3(xsens::xdi::kAcceleration, 0.0, 0.0, 9.81);
-      (void)b.add_vec3(xsens::xdi::kRateOfTurn, 0.0, 0.0, 0.0);
-      fine_ += 100;  // 10 kHz ticks: 10 ms
-      const std::size_t n = b.write_frame(MutableByteSpan(frame));
-      if (n > 0) (void)!::write(master_, frame.data(), n);
-      next += 10ms;
-      std::this_thread::sleep_until(next);
-    }
-  }
-
- private:
-  int master_ = -1;
-  int slave_ = -1;
-  std::string path_;
-  std::uint16_t counter_ = 0;
-  std::uint32_t fine_ = 0;
-};
+TEST(ReliabilitySilence, DeviceThatAcknowledgesAndSendsNothingGetsStatusAtTenHertz) {
+  FakeImu imu;
+  ASSERT_FALSE(imu.path().empty()) << "no pseudo-terminal";
+  LoopbackUdpSocket sink;
+  const fs::path dir = fresh_dir("AcksThenNothing");
+  const fs::path cfg = write_loopback_run_config(dir, imu.path(), sink.port());
+  ChildProcess d({LINSD_EXE, "run", "-c", cfg.string(), "--set", "imu.configure_device=true"},
+                 dir / "linsd.log");
+  ASSERT_TRUE(d.started());
+  std::uint64_t commands = 0;
+  std::thread device([&imu, &commands] { commands = imu.acknowledge_only(3000ms); });
+  (void)sink.collect(800ms);  // start-up and configuration
+  const auto got = status_messages(sink.collect(2s));
+  device.join();
+  d.signal(SIGTERM);
+  EXPECT_EQ(d.wait(3000ms).code, 0);
+  const std::string log = read_text(dir / "linsd.log");
+  EXPECT_EQ(commands, 3U) << log;
+  EXPECT_NE(log.find("xsens: device configured (3 commands)"), std::string::npos) << log;
+  EXPECT_NE(log.find("imu: no data since the start"), std::string::npos) << log;
+  EXPECT_GE(got.size(), 18U) << "status messages in 2 s\n" << log;
+  for (const auto& m : got) EXPECT_EQ(m.state, pipeline::StreamState::kNoImuYet);
+  record("DeviceThatAcknowledgesAndSendsNothingGetsStatusAtTenHertz",
+         std::to_string(commands) + " commands acknowledged, " + std::to_string(got.size()) +
+             " status messages in 2 s");
+}
 
 TEST(ReliabilitySilence, ImuLossAndRecoveryAreLoggedAndStatusSent) {
   FakeImu imu;
