@@ -46,8 +46,15 @@ extrinsic:
     quaternion: [0, 0, 0, 1]    # [x, y, z, w]; rotation lidar -> IMU, unit norm (+-1e-3, normalised)
 
 output:
-  destination: "127.0.0.1:9870" # host:port the pose datagrams are sent to (UDP)
-  format: linsd                 # linsd | mavlink (ODOMETRY)
+  destination: "127.0.0.1:9870" # host:port the pose datagrams are sent to (UDP); one-stream shorthand
+  format: linsd                 # linsd | mavlink (ODOMETRY); one-stream shorthand
+  streams: []                   # [] = the one stream above; a list replaces it (destination/format are then not used), e.g.
+  #   - {destination: "127.0.0.1:9870", format: linsd}                   # rate_hz 0: every IMU sample
+  #   - {serial: /dev/ttyAMA0, baud: 921600, format: mavlink, rate_hz: 50} # to an autopilot (docs/integration.md)
+
+mavlink:
+  system_id: 1                  # the vehicle's MAVLink system id (ArduPilot SYSID_THISMAV, PX4 MAV_SYS_ID)
+  component_id: 197             # MAV_COMP_ID_VISUAL_INERTIAL_ODOMETRY
 
 mapping:
   enabled: true                 # run the map-refined odometry (MRO) stage

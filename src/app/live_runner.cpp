@@ -132,7 +132,8 @@ int run_live(const CliOptions& o, const Config& c) {
   std::signal(SIGHUP, on_stop_signal);
   std::signal(SIGUSR1, on_save_signal);
   pipeline::SystemdNotifier notifier;
-  pipeline::PosePublisher publisher(publisher_config(c.output));
+  log_output_streams(c);
+  pipeline::PosePublisher publisher(publisher_config(c));
   io::UdpSource lidar(udp_options(c.lidar, c.lidar.port));
   io::UdpSource aux(udp_options(c.lidar, c.lidar.aux_port));
   io::SerialSourceOptions so;
@@ -150,9 +151,9 @@ int run_live(const CliOptions& o, const Config& c) {
   sinks.publisher = &publisher;
   sinks.notifier = &notifier;
   RunStats stats;
-  spdlog::info("linsd: lidar udp {}:{} (+{}), imu {} @ {} baud, poses -> {} ({})",
+  spdlog::info("linsd: lidar udp {}:{} (+{}), imu {} @ {} baud, poses -> {} output stream(s)",
                c.lidar.bind_address, c.lidar.port, c.lidar.aux_port, c.imu.device, c.imu.baud,
-               c.output.destination, c.output.format);
+               publisher.size());
   notifier.ready();
   // mapping.map_path, relative to the state directory (an absolute path is taken as it is).
   std::filesystem::path map_file;
@@ -179,11 +180,7 @@ int run_live(const CliOptions& o, const Config& c) {
                             saved = save_map(chain, map_file);
                         });
   notifier.stopping();
-  stats.set_counter("publisher.sent", publisher.stats().sent);
-  stats.set_counter("publisher.status_sent", publisher.stats().status_sent);
-  stats.set_counter("publisher.heartbeats", publisher.stats().heartbeats);
-  stats.set_counter("publisher.would_block", publisher.stats().would_block);
-  stats.set_counter("publisher.send_errors", publisher.stats().send_errors);
+  add_publisher_counters(stats, publisher);
   if (const int sig = g_stop_signal.load(std::memory_order_relaxed); sig != 0) {
     spdlog::info("linsd: stop requested by signal {} ({})", sig, sigabbrev_np(sig));
   }

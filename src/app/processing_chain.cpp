@@ -1,7 +1,10 @@
 #include "processing_chain.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 
 namespace lins::app {
@@ -155,8 +158,26 @@ pipeline::PoseSample OutputStage::process_imu(const ImuSample& s, TimeNs now) {
   if (covariance_ != nullptr) covariance_->write(p.time, p.status, p.covariance);
   const pipeline::PoseSample sample = to_pose_sample(p);
   count_status(p.status);
-  if (publisher_ != nullptr && publisher_->publish(sample, now)) ++published_;
+  if (publisher_ != nullptr) {
+    if (publisher_->publish(sample, now)) ++published_;
+    drop_log_.maybe_log(*publisher_, now);
+  }
   return sample;
+}
+
+void StreamDropLog::maybe_log(const pipeline::PosePublisher& publisher, TimeNs now) {
+  if (now < next_) return;
+  for (std::size_t i = 0; i < publisher.size() && i < last_.size(); ++i) {
+    const pipeline::StreamStats st = publisher.stream(i).stats();
+    const std::uint64_t dropped = st.sink.would_block + st.sink.send_errors;
+    if (dropped == last_[i]) continue;
+    spdlog::warn("output stream {} ({}): {} dropped (+{}): {} line/socket full, {} send errors "
+                 "(last: {})",
+                 i, publisher.stream(i).sink().description(), dropped, dropped - last_[i],
+                 st.sink.would_block, st.sink.send_errors, std::strerror(st.sink.last_errno));
+    last_[i] = dropped;
+    next_ = now + 60 * kNsPerSec;
+  }
 }
 
 void OutputStage::count_status(PoseStatus s) noexcept {

@@ -174,6 +174,18 @@ struct PoseStatusCounts {
   }
 };
 
+/// Warns at most once a minute (steady clock) when an output stream dropped messages since the
+/// last warning: "output stream 1 (serial /dev/ttyS1 @ 57600): 312 dropped (+312) ...". Nothing is
+/// formatted (nor allocated) while no stream drops.
+class StreamDropLog {
+ public:
+  void maybe_log(const pipeline::PosePublisher& publisher, TimeNs now);
+
+ private:
+  TimeNs next_ = 0;
+  std::array<std::uint64_t, kMaxOutputStreams> last_{};
+};
+
 class OutputStage {
  public:
   /// `publisher`, `poses` and `covariance` are optional (nullptr) and not owned.
@@ -195,6 +207,7 @@ class OutputStage {
 
   fusion::ImuRatePredictor predictor_;
   pipeline::PosePublisher* publisher_;
+  StreamDropLog drop_log_;
   TumWriter* poses_;
   PoseCovarianceWriter* covariance_;
   std::uint64_t published_ = 0;

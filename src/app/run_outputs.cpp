@@ -2,16 +2,115 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
 namespace lins::app {
 
-pipeline::PublisherConfig publisher_config(const OutputConfig& output) {
+pipeline::PublisherConfig publisher_config(const Config& config) {
   pipeline::PublisherConfig p;
-  p.destination = output.destination;
-  p.format = pipeline::parse_pose_format(output.format);
+  for (const OutputStreamConfig& o : effective_output_streams(config.output)) {
+    pipeline::StreamConfig s;
+    s.destination = o.destination;
+    s.serial = o.serial;
+    s.baud = o.baud;
+    s.format = pipeline::parse_pose_format(o.format);
+    s.rate_hz = o.rate_hz;
+    s.system_id = config.mavlink.system_id;
+    s.component_id = config.mavlink.component_id;
+    p.streams.push_back(s);
+  }
   return p;
+}
+
+namespace {
+
+std::string stream_where(const OutputStreamConfig& s) {
+  return s.serial.empty() ? "udp " + s.destination
+                          : "serial " + s.serial + " @ " + std::to_string(s.baud) + " baud";
+}
+
+/// Poses per second a stream sends: its rate_hz, at most the IMU rate (0 = the IMU rate).
+double pose_rate(const OutputStreamConfig& s, double imu_rate_hz) {
+  return s.rate_hz > 0.0 ? std::min(s.rate_hz, imu_rate_hz) : imu_rate_hz;
+}
+
+}  // namespace
+
+std::vector<std::string> output_stream_warnings(const Config& config) {
+  std::vector<std::string> w;
+  const auto streams = effective_output_streams(config.output);
+  const double imu = config.imu.rate_hz;
+  char buf[512];
+  for (std::size_t i = 0; i < streams.size(); ++i) {
+    const OutputStreamConfig& s = streams[i];
+    if (s.rate_hz > imu) {
+      std::snprintf(buf, sizeof buf,
+                    "output stream %zu (%s): rate_hz %g is above imu.rate_hz %g: every IMU sample "
+                    "is sent (%g Hz)",
+                    i, stream_where(s).c_str(), s.rate_hz, imu, imu);
+      w.emplace_back(buf);
+    }
+    if (s.serial.empty()) continue;
+    const auto format = pipeline::parse_pose_format(s.format);
+    const double rate = pose_rate(s, imu);
+    const double need = pipeline::stream_bytes_per_second(format, rate);
+    const double line = static_cast<double>(s.baud) / 10.0;  // 8N1: 10 bits per byte
+    if (need <= line) continue;
+    const double fits = std::floor((line - pipeline::stream_bytes_per_second(format, 0.0)) /
+                                   static_cast<double>(pipeline::pose_message_bytes(format)));
+    std::snprintf(buf, sizeof buf,
+                  "output stream %zu (%s): %s needs %zu B x %g Hz%s = %.0f B/s, the line carries "
+                  "%.0f B/s (baud / 10): messages will be dropped; set rate_hz <= %.0f or a higher "
+                  "baud",
+                  i, stream_where(s).c_str(), s.format.c_str(), pipeline::pose_message_bytes(format),
+                  rate, format == pipeline::PoseFormat::kMavlink ? " + 21 B/s heartbeat" : "", need,
+                  line, std::max(0.0, fits));
+    w.emplace_back(buf);
+  }
+  return w;
+}
+
+void log_output_streams(const Config& config) {
+  const auto streams = effective_output_streams(config.output);
+  if (!config.output.streams.empty()) {
+    spdlog::info("linsd: output.streams is given: output.destination / output.format (the "
+                 "one-stream shorthand) are not used");
+  }
+  for (std::size_t i = 0; i < streams.size(); ++i) {
+    const OutputStreamConfig& s = streams[i];
+    const std::string rate =
+        s.rate_hz > 0.0 ? fmt::format("{} Hz", s.rate_hz) : std::string("every IMU sample");
+    const std::string ids = s.format == "mavlink"
+                                ? fmt::format(" (system id {}, component id {})",
+                                              config.mavlink.system_id, config.mavlink.component_id)
+                                : std::string();
+    spdlog::info("linsd: output stream {}: {} -> {}{}, {}", i, s.format, stream_where(s), ids, rate);
+  }
+  for (const std::string& w : output_stream_warnings(config)) spdlog::warn("linsd: {}", w);
+}
+
+void add_publisher_counters(RunStats& s, const pipeline::PosePublisher& p) {
+  const pipeline::PublisherStats t = p.stats();
+  s.set_counter("publisher.sent", t.sent);
+  s.set_counter("publisher.status_sent", t.status_sent);
+  s.set_counter("publisher.heartbeats", t.heartbeats);
+  s.set_counter("publisher.would_block", t.would_block);
+  s.set_counter("publisher.send_errors", t.send_errors);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const pipeline::StreamStats st = p.stream(i).stats();
+    const std::string k = "publisher.stream" + std::to_string(i) + ".";
+    s.set_counter(k + "sent", st.sent);
+    s.set_counter(k + "decimated", st.decimated);
+    s.set_counter(k + "heartbeats", st.heartbeats);
+    s.set_counter(k + "status_sent", st.status_sent);
+    s.set_counter(k + "would_block", st.sink.would_block);
+    s.set_counter(k + "partial_writes", st.sink.partial);
+    s.set_counter(k + "send_errors", st.sink.send_errors);
+  }
 }
 
 ReplayOutputs::ReplayOutputs(const std::filesystem::path& d, const Config& config, bool publish)
@@ -22,8 +121,10 @@ ReplayOutputs::ReplayOutputs(const std::filesystem::path& d, const Config& confi
       poses_covariance(std::make_unique<PoseCovarianceWriter>((d / "poses.cov").string())) {
   std::error_code ec;
   std::filesystem::remove(map_staging(), ec);  // a crashed run's leftover is not this run's map
-  if (publish)
-    publisher = std::make_unique<pipeline::PosePublisher>(publisher_config(config.output));
+  if (publish) {
+    log_output_streams(config);
+    publisher = std::make_unique<pipeline::PosePublisher>(publisher_config(config));
+  }
 }
 
 ReplayOutputs::~ReplayOutputs() {
@@ -36,12 +137,7 @@ std::filesystem::path ReplayOutputs::map_staging() const {
 }
 
 void ReplayOutputs::finish() {
-  if (publisher) {
-    stats.set_counter("publisher.sent", publisher->stats().sent);
-    stats.set_counter("publisher.send_errors", publisher->stats().send_errors);
-    stats.set_counter("publisher.would_block", publisher->stats().would_block);
-    stats.set_counter("publisher.status_sent", publisher->stats().status_sent);
-  }
+  if (publisher) add_publisher_counters(stats, *publisher);
   AtomicFile js(dir / "stats.json");
   const std::string json = stats.to_json();
   js.write(json.data(), json.size());

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "lins/core/config.hpp"
 #include "lins/io/source.hpp"
@@ -19,8 +20,8 @@ namespace lins::app {
 /// Every output is written under a temporary name (NAME.tmp, atomic_file.hpp) and only
 /// finish() puts them in place: a failed run leaves an earlier run's files in DIR untouched.
 struct ReplayOutputs {
-  /// Opens DIR/odometry.tum.tmp, mapped.tum.tmp, poses.tum.tmp, poses.cov.tmp; a publisher to output.* when
-  /// `publish`.
+  /// Opens DIR/odometry.tum.tmp, mapped.tum.tmp, poses.tum.tmp, poses.cov.tmp; when `publish`,
+  /// the output streams (output.streams or output.destination / output.format).
   ReplayOutputs(const std::filesystem::path& dir, const Config& config, bool publish);
   /// Not finished: every temporary file is removed.
   ~ReplayOutputs();
@@ -41,7 +42,18 @@ struct ReplayOutputs {
   RunStats stats;
 };
 
-[[nodiscard]] pipeline::PublisherConfig publisher_config(const OutputConfig& output);
+/// The streams of output.streams (or the output.destination / output.format shorthand) with
+/// mavlink.system_id / component_id; throws std::invalid_argument on a bad format.
+[[nodiscard]] pipeline::PublisherConfig publisher_config(const Config& config);
+/// Start-up warnings about the streams: a serial stream whose messages do not fit its baud
+/// (bytes per message x rate vs baud / 10 bytes/s, with the numbers), a rate above the IMU's.
+[[nodiscard]] std::vector<std::string> output_stream_warnings(const Config& config);
+/// Logs each stream (format, where, ids, rate) and the warnings above.
+void log_output_streams(const Config& config);
+/// publisher.sent, .status_sent, .heartbeats, .would_block, .send_errors (all streams) and
+/// publisher.streamN.sent, .decimated, .heartbeats, .status_sent, .would_block,
+/// .partial_writes, .send_errors per stream.
+void add_publisher_counters(RunStats& s, const pipeline::PosePublisher& p);
 
 void add_frontend_counters(RunStats& s, const LidarFrontEnd& lidar, const ImuFrontEnd& imu);
 /// PREFIX.records, .filtered (wrong sender / port), .oversize, .truncated, .fragments,

@@ -2,6 +2,7 @@
 // To add a key: add the field (with its default) to include/lins/core/config.hpp, then one
 // make_key line below in its section. Keys of one section stay contiguous (dump order).
 // clang-format off
+#include <algorithm>
 #include <array>
 #include <string>
 #include <vector>
@@ -29,6 +30,119 @@ std::string check_baud(std::uint32_t& v) {
     if (v == b) return {};
   }
   return "not a baud rate the MTi supports (9600 ... 4000000)";
+}
+
+// ---- output.streams: one key whose value is a list of stream mappings -----------------------
+// Decoded here field by field with the schema's own codecs (same types, ranges and messages).
+constexpr std::array kSerialBauds{9600U,   19200U,  38400U,   57600U,   115200U,  230400U,
+                                  460800U, 500000U, 576000U,  921600U,  1000000U, 1500000U,
+                                  2000000U, 3000000U, 4000000U};
+const ConfigKey kStreamDestination{"destination", "string", "", any_value()};
+const ConfigKey kStreamSerial{"serial", "string", "", any_value()};
+const ConfigKey kStreamBaud{"baud", "uint32", "", any_value()};
+const ConfigKey kStreamFormat{"format", "string", "", one_of(kOutputFormats)};
+const ConfigKey kStreamRate{"rate_hz", "double", "", range(0.0, 2000.0)};
+constexpr const char* kStreamFields = "destination | serial, baud, format, rate_hz";
+
+std::string check_serial_baud(std::uint32_t v) {
+  for (auto b : kSerialBauds) {
+    if (v == b) return {};
+  }
+  return "not a standard serial baud rate (9600, 19200, 38400, 57600, 115200, 230400, 460800, "
+         "500000, 576000, 921600, 1000000, 1500000, 2000000, 3000000, 4000000)";
+}
+
+std::string decode_stream_field(const std::string& name, const YAML::Node& v, OutputStreamConfig& s) {
+  if (name == "destination") {
+    std::string err = decode_value(kStreamDestination, v, s.destination);
+    return err.empty() ? check_host_port(s.destination) : err;
+  }
+  if (name == "serial") {
+    std::string err = decode_value(kStreamSerial, v, s.serial);
+    return err.empty() && s.serial.empty() ? "expected a device path" : err;
+  }
+  if (name == "baud") {
+    std::string err = decode_value(kStreamBaud, v, s.baud);
+    return err.empty() ? check_serial_baud(s.baud) : err;
+  }
+  if (name == "format") return decode_value(kStreamFormat, v, s.format);
+  if (name == "rate_hz") return decode_value(kStreamRate, v, s.rate_hz);
+  return std::string("unknown key (keys of a stream: ") + kStreamFields + ")";
+}
+
+std::string decode_stream(const YAML::Node& n, OutputStreamConfig& s) {
+  if (!n.IsMap()) return std::string("expected a mapping (") + kStreamFields + ")";
+  std::vector<std::string> seen;
+  for (const auto& kv : n) {
+    const std::string name = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
+    for (const auto& o : seen) {
+      if (o == name) return "duplicate key '" + name + "'";
+    }
+    seen.push_back(name);
+    if (std::string err = decode_stream_field(name, kv.second, s); !err.empty()) {
+      return "'" + name + "': " + err;
+    }
+  }
+  const bool has_baud = std::find(seen.begin(), seen.end(), "baud") != seen.end();
+  if (s.destination.empty() == s.serial.empty()) {
+    return "give exactly one of destination (host:port, UDP) and serial (device)";
+  }
+  if (has_baud && s.serial.empty()) return "'baud' applies to serial streams only";
+  return {};
+}
+
+std::string apply_output_streams(const ConfigKey& /*key*/, const YAML::Node& node, Config& c) {
+  if (node.IsNull()) {
+    c.output.streams.clear();  // "streams:" or "streams: ~": the one-stream shorthand
+    return {};
+  }
+  if (!node.IsSequence()) {
+    return std::string("expected a list of streams, each a mapping (") + kStreamFields + ")";
+  }
+  if (node.size() > kMaxOutputStreams) {
+    return "at most " + std::to_string(kMaxOutputStreams) + " streams, got " +
+           std::to_string(node.size());
+  }
+  std::vector<OutputStreamConfig> streams(node.size());
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    if (std::string err = decode_stream(node[i], streams[i]); !err.empty()) {
+      const YAML::Mark m = node[i].Mark();
+      return "stream " + std::to_string(i) +
+             (m.is_null() ? std::string() : " (line " + std::to_string(m.line + 1) + ")") + ": " +
+             err;
+    }
+  }
+  c.output.streams = std::move(streams);
+  return {};
+}
+
+void emit_output_streams(const ConfigKey& /*key*/, const Config& c, YAML::Emitter& out) {
+  out << YAML::Flow << YAML::BeginSeq;
+  for (const OutputStreamConfig& s : c.output.streams) {
+    out << YAML::BeginMap;
+    if (s.serial.empty()) {
+      out << YAML::Key << "destination" << YAML::Value;
+      emit_value(kStreamDestination, s.destination, out);
+    } else {
+      out << YAML::Key << "serial" << YAML::Value;
+      emit_value(kStreamSerial, s.serial, out);
+      out << YAML::Key << "baud" << YAML::Value;
+      emit_integer(s.baud, out);
+    }
+    out << YAML::Key << "format" << YAML::Value;
+    emit_value(kStreamFormat, s.format, out);
+    out << YAML::Key << "rate_hz" << YAML::Value;
+    emit_value(kStreamRate, s.rate_hz, out);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+}
+
+ConfigKey output_streams_key() {
+  return ConfigKey{"output.streams", "[stream...]",
+                   "pose streams, each {destination: host:port | serial: DEVICE, baud: N}, format, "
+                   "rate_hz (0 = every IMU sample); [] = output.destination / output.format",
+                   any_value(), &apply_output_streams, &emit_output_streams};
 }
 
 std::vector<ConfigKey> build_keys() {
@@ -71,8 +185,12 @@ std::vector<ConfigKey> build_keys() {
     make_key("extrinsic.lidar_in_imu.translation", [](C& c) { return &c.extrinsic.translation; }, range(-10.0, 10.0), "m, [x,y,z] of the lidar origin in the IMU frame"),
     make_key("extrinsic.lidar_in_imu.quaternion", [](C& c) { return &c.extrinsic.quaternion; }, any_value(), "[x,y,z,w] rotation lidar -> IMU frame (unit norm +-1e-3, normalised)", [](std::array<double, 4>& q) { return check_unit_quaternion(q); }),
     // output.*
-    make_key("output.destination", [](C& c) { return &c.output.destination; }, any_value(), "host:port the pose datagrams are sent to", [](std::string& v) { return check_host_port(v); }),
+    make_key("output.destination", [](C& c) { return &c.output.destination; }, any_value(), "host:port the pose datagrams are sent to (one-stream shorthand: used when output.streams is empty)", [](std::string& v) { return check_host_port(v); }),
     make_key("output.format", [](C& c) { return &c.output.format; }, one_of(kOutputFormats), "pose stream protocol: linsd | mavlink (ODOMETRY)"),
+    output_streams_key(),
+    // mavlink.* (every MAVLink stream; docs/integration.md)
+    make_key("mavlink.system_id", [](C& c) { return &c.mavlink.system_id; }, range(1, 255), "MAVLink system id of the pose streams: the vehicle's (autopilot's SYSID_THISMAV / MAV_SYS_ID)"),
+    make_key("mavlink.component_id", [](C& c) { return &c.mavlink.component_id; }, range(1, 255), "MAVLink component id of the pose streams (197 = MAV_COMP_ID_VISUAL_INERTIAL_ODOMETRY)"),
 
     make_key("mapping.enabled", [](C& c) { return &c.mapping.enabled; }, any_value(), "run the map-refined odometry (MRO) stage"),
     make_key("mapping.loop_closure", [](C& c) { return &c.mapping.loop_closure; }, any_value(), "close loops when a visited place is seen again"),

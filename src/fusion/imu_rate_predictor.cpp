@@ -151,10 +151,8 @@ void ImuRatePredictor::process_estimate(const NavState& state,
     offset_rot_ = rot_log(published_r * n.q.toRotationMatrix().transpose());
   }
   offset_velocity_.setZero();
-  if (reset) {
-    ++reset_counter_;
-    reset_pending_ = true;
-  }
+  if (reset || (snap && have_estimate_)) ++reset_counter_;  // every jump of the published pose
+  if (reset) reset_pending_ = true;
   current_ = n;
   covariance_ = covariance;
   estimate_time_ = state.time;

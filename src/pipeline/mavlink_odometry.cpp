@@ -71,17 +71,16 @@ std::size_t finish_frame(std::span<std::uint8_t, kMavlinkMaxFrameSize> out, std:
 std::int8_t mavlink_quality(PoseStatus status) noexcept {
   switch (status) {
     case PoseStatus::kTracking:
-      return 100;
+      return kQualityTracking;
     case PoseStatus::kDegraded:
-      return 50;
+    case PoseStatus::kReset:  // a fresh estimate after a jump: valid, with reset_counter bumped
+      return kQualityDegraded;
     case PoseStatus::kImuOnly:
-      return 10;
+      return kQualityImuOnly;
     case PoseStatus::kInitializing:
-      return 0;
-    case PoseStatus::kReset:
-      return -1;
+      return kQualityFailed;  // no estimate yet: below every EKF2_EV_QMIN / VISO_QUAL_MIN
   }
-  return 0;
+  return kQualityFailed;
 }
 
 std::uint8_t mavlink_system_status(PoseStatus status) noexcept {
@@ -138,11 +137,11 @@ PoseSample pose_from_odometry(const MavlinkOdometry& o) noexcept {
   p.covariance_valid = !std::isnan(o.pose_covariance[0]);
   if (p.covariance_valid) p.covariance = flip_covariance(o.pose_covariance);
   p.reset_counter = o.reset_counter;
-  p.status = o.quality >= 100  ? PoseStatus::kTracking
-             : o.quality >= 50 ? PoseStatus::kDegraded
-             : o.quality > 0   ? PoseStatus::kImuOnly
-             : o.quality < 0   ? PoseStatus::kReset
-                               : PoseStatus::kInitializing;
+  // kReset is sent as kQualityDegraded (the reset itself is the reset_counter step).
+  p.status = o.quality >= kQualityTracking   ? PoseStatus::kTracking
+             : o.quality >= kQualityDegraded ? PoseStatus::kDegraded
+             : o.quality >= kQualityImuOnly  ? PoseStatus::kImuOnly
+                                             : PoseStatus::kInitializing;
   return p;
 }
 

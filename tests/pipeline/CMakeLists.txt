@@ -9,6 +9,7 @@ set(pipeline_test_sources
   pose_message_test.cpp
   mavlink_test.cpp
   publisher_test.cpp
+  stream_links_test.cpp
   sd_notify_test.cpp
   latency_histogram_test.cpp
 )
@@ -40,6 +41,7 @@ endif()
 if(TARGET lins_app AND TARGET lins-sim AND TARGET lins_estimator AND TARGET lins_io)
   lins_add_gtest(daemon_alloc_test SOURCES daemon_alloc_test.cpp LIBS lins_app lins_alloc_counter)
   lins_add_gtest(estimate_fuser_test SOURCES estimate_fuser_test.cpp LIBS lins_app)
+  lins_add_gtest(output_streams_test SOURCES output_streams_test.cpp LIBS lins_app)
   target_compile_definitions(daemon_alloc_test PRIVATE
     LINS_SIM_EXE="$<TARGET_FILE:lins-sim>"
     LINS_DAEMON_TEST_WORK="${CMAKE_CURRENT_BINARY_DIR}/daemon_work")

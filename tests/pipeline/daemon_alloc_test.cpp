@@ -50,7 +50,7 @@ TEST(DaemonAllocations, NoneInSteadyStateAcrossAllThreads) {
   TumWriter poses((out / "poses.tum").string());
   TumWriter odometry((out / "odometry.tum").string());
   TumWriter mapped((out / "mapped.tum").string());
-  pipeline::PosePublisher publisher(publisher_config(config.output));
+  pipeline::PosePublisher publisher(publisher_config(config));
   PipelineSinks sinks;
   sinks.publisher = &publisher;
   sinks.poses = &poses;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "lins/pipeline/mavlink_odometry.hpp"
+#include "node_mavlink.hpp"
 
 namespace lins::pipeline {
 namespace {
@@ -149,57 +150,37 @@ TEST(pipeline_mavlink, UnknownCovarianceAndQuality) {
   p.status = PoseStatus::kReset;
   const MavlinkOdometry o = odometry_from_pose(p);
   EXPECT_TRUE(std::isnan(o.pose_covariance[0]));
-  EXPECT_EQ(o.quality, -1);
-  EXPECT_EQ(mavlink_quality(PoseStatus::kInitializing), 0);
+  EXPECT_EQ(o.quality, 50) << "the pose after a reset is a valid estimate (reset_counter tells)";
+  EXPECT_EQ(o.reset_counter, 3);
+  // No estimate yet: -1 (failed), below any EKF2_EV_QMIN / VISO_QUAL_MIN (both 0 .. 100).
+  EXPECT_EQ(mavlink_quality(PoseStatus::kInitializing), -1);
   EXPECT_EQ(mavlink_quality(PoseStatus::kTracking), 100);
   EXPECT_GT(mavlink_quality(PoseStatus::kDegraded), mavlink_quality(PoseStatus::kImuOnly));
+  EXPECT_GT(mavlink_quality(PoseStatus::kImuOnly), 0);
+  // And back: every status but kReset (sent as degraded) survives the round trip.
+  for (const PoseStatus s : {PoseStatus::kTracking, PoseStatus::kDegraded, PoseStatus::kImuOnly,
+                             PoseStatus::kInitializing}) {
+    p.status = s;
+    EXPECT_EQ(pose_from_odometry(odometry_from_pose(p)).status, s) << to_string(s);
+  }
+}
+
+TEST(pipeline_mavlink, InitializingPoseHasUnknownCovarianceAndFailedQuality) {
+  PoseSample p;  // what the output stage sends before the first estimate
+  p.status = PoseStatus::kInitializing;
+  const MavlinkOdometry o = odometry_from_pose(p);
+  EXPECT_EQ(o.quality, -1);
+  EXPECT_TRUE(std::isnan(o.pose_covariance[0]));
+  EXPECT_TRUE(std::isnan(o.velocity_covariance[0]));
+  EXPECT_EQ(o.frame_id, kMavFrameLocalFrd);
+  EXPECT_EQ(o.child_frame_id, kMavFrameBodyFrd);
 }
 
 // ---- independent decoder ------------------------------------------------------------------
-std::string run_command(const std::string& cmd) {
-  std::string out;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return out;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, pipe) != nullptr) out += buf;
-  ::pclose(pipe);
-  return out;
-}
-
-/// The value after "key": in one JSON line (numbers, "NaN" or an array of them).
-std::vector<double> json_numbers(const std::string& line, const std::string& key) {
-  std::vector<double> v;
-  auto pos = line.find("\"" + key + "\":");
-  if (pos == std::string::npos) return v;
-  pos += key.size() + 3;
-  const bool array = line[pos] == '[';
-  if (array) ++pos;
-  while (pos < line.size()) {
-    if (line.compare(pos, 5, "\"NaN\"") == 0) {
-      v.push_back(std::nan(""));
-      pos += 5;
-    } else if (line[pos] == '"') {  // bigint as string
-      v.push_back(std::strtod(line.c_str() + pos + 1, nullptr));
-      pos = line.find('"', pos + 1) + 1;
-    } else {
-      char* end = nullptr;
-      v.push_back(std::strtod(line.c_str() + pos, &end));
-      pos = static_cast<std::size_t>(end - line.c_str());
-    }
-    if (!array || pos >= line.size() || line[pos] != ',') break;
-    ++pos;
-  }
-  return v;
-}
+using test::json_numbers;
 
 TEST(pipeline_mavlink, IndependentDecoderAgrees) {
-  const std::filesystem::path modules = LINS_NODE_MODULES;
-  if (std::system("node --version > /dev/null 2>&1") != 0 ||
-      !std::filesystem::exists(modules / "node-mavlink")) {
-    GTEST_SKIP() << "independent MAVLink decoder absent: needs node and "
-                 << (modules / "node-mavlink").string() << " (npm install --prefix "
-                 << modules.parent_path().string() << " node-mavlink@2.3.0)";
-  }
+  if (const std::string why = test::node_mavlink_missing(); !why.empty()) GTEST_SKIP() << why;
   const auto file = std::filesystem::temp_directory_path() / "pipeline_mavlink_frames.bin";
   std::ofstream os(file, std::ios::binary);
   Buffer buf{};
@@ -214,13 +195,8 @@ TEST(pipeline_mavlink, IndependentDecoderAgrees) {
   os.write(reinterpret_cast<const char*>(buf.data()), static_cast<std::streamsize>(n));
   os.close();
 
-  const std::string out = run_command("NODE_PATH='" + modules.string() + "' node '" +
-                                      LINS_MAVLINK_DECODER + "' '" + file.string() + "' 2>&1");
-  std::vector<std::string> lines;
-  for (std::size_t b = 0, e = 0; (e = out.find('\n', b)) != std::string::npos; b = e + 1) {
-    lines.push_back(out.substr(b, e - b));
-  }
-  ASSERT_EQ(lines.size(), 4U) << out;
+  const std::vector<std::string> lines = test::node_mavlink_decode(file);
+  ASSERT_EQ(lines.size(), 4U) << (lines.empty() ? std::string() : lines[0]);
   EXPECT_EQ(lines[3], "{\"invalid\":0}") << "every CRC accepted by node-mavlink";
   EXPECT_EQ(json_numbers(lines[0], "msgid"), std::vector<double>{0});
   EXPECT_EQ(json_numbers(lines[0], "type"), std::vector<double>{18});
@@ -240,7 +216,7 @@ TEST(pipeline_mavlink, IndependentDecoderAgrees) {
   const auto cov = json_numbers(lines[1], "pose_covariance");
   ASSERT_EQ(cov.size(), 21U);
   EXPECT_NEAR(cov[1], -0.02, 1e-7);
-  EXPECT_EQ(json_numbers(lines[2], "quality"), std::vector<double>{-1});
+  EXPECT_EQ(json_numbers(lines[2], "quality"), std::vector<double>{50});
   const auto cov2 = json_numbers(lines[2], "pose_covariance");
   ASSERT_FALSE(cov2.empty());
   EXPECT_TRUE(std::isnan(cov2[0]));

@@ -100,7 +100,7 @@ void BM_OutputStageImuToDatagram(benchmark::State& state) {
   ::bind(rx, reinterpret_cast<sockaddr*>(&a), sizeof a);
   socklen_t len = sizeof a;
   ::getsockname(rx, reinterpret_cast<sockaddr*>(&a), &len);
-  pipeline::PublisherConfig pc;
+  pipeline::StreamConfig pc;
   pc.destination = "127.0.0.1:" + std::to_string(ntohs(a.sin_port));
   pc.format = state.range(0) == 0 ? pipeline::PoseFormat::kLinsd : pipeline::PoseFormat::kMavlink;
   pipeline::PosePublisher publisher(pc);

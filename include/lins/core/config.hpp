@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -83,11 +84,41 @@ struct ExtrinsicConfig {
   bool operator==(const ExtrinsicConfig&) const = default;
 };
 
+/// One entry of output.streams: a UDP destination or a serial device, its format and rate.
+struct OutputStreamConfig {
+  std::string destination;       ///< host:port / [v6]:port (unicast or multicast) ... or
+  std::string serial;            ///< ... a serial device (exactly one of the two)
+  std::uint32_t baud = 57600;    ///< bit/s, serial only (8N1: baud / 10 bytes/s)
+  std::string format = "linsd";  ///< linsd | mavlink
+  double rate_hz = 0.0;          ///< Hz, 0 = every IMU sample; else evenly decimated to this rate
+
+  bool operator==(const OutputStreamConfig&) const = default;
+};
+inline constexpr std::size_t kMaxOutputStreams = 8;
+
 struct OutputConfig {
-  std::string destination = "127.0.0.1:9870";  ///< output.destination host:port
-  std::string format = "linsd";                ///< output.format: linsd | mavlink
+  std::string destination = "127.0.0.1:9870";  ///< output.destination host:port (one-stream shorthand)
+  std::string format = "linsd";                ///< output.format: linsd | mavlink (one-stream shorthand)
+  std::vector<OutputStreamConfig> streams;     ///< output.streams: [] = the one stream above
 
   bool operator==(const OutputConfig&) const = default;
+};
+
+/// The streams the daemon sends: output.streams, or the one stream output.destination /
+/// output.format at every IMU sample when output.streams is empty.
+[[nodiscard]] inline std::vector<OutputStreamConfig> effective_output_streams(const OutputConfig& o) {
+  if (!o.streams.empty()) return o.streams;
+  OutputStreamConfig s;
+  s.destination = o.destination;
+  s.format = o.format;
+  return {s};
+}
+
+struct MavlinkConfig {
+  std::uint8_t system_id = 1;       ///< mavlink.system_id: the vehicle's (autopilot's) system id
+  std::uint8_t component_id = 197;  ///< mavlink.component_id: MAV_COMP_ID_VISUAL_INERTIAL_ODOMETRY
+
+  bool operator==(const MavlinkConfig&) const = default;
 };
 
 struct MappingConfig {
@@ -114,6 +145,7 @@ struct Config {
   ImuConfig imu;
   ExtrinsicConfig extrinsic;  ///< extrinsic.lidar_in_imu.*
   OutputConfig output;
+  MavlinkConfig mavlink;      ///< mavlink.* (MAVLink output streams)
   MappingConfig mapping;
   EstimatorConfig estimator;  ///< estimator.* (lins/estimator/estimator_config.hpp)
   RealtimeConfig realtime;    ///< realtime.* (include/lins/common/realtime_settings.hpp)

@@ -34,7 +34,7 @@ struct PublishedPose {
   Eigen::Vector3d omega = Eigen::Vector3d::Zero();  ///< body frame, bias-corrected
   Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Zero();  ///< [p, theta]
   PoseStatus status = PoseStatus::kInitializing;
-  std::uint32_t reset_counter = 0;
+  std::uint32_t reset_counter = 0;  ///< +1 on every jump: a filter reset or a snapped correction
 };
 
 class ImuRatePredictor {

@@ -119,6 +119,8 @@ inline constexpr std::size_t kHeartbeatPayloadSize = 9;
 
 /// ODOMETRY as sent: MAVLink frames (FRD), float32.
 struct MavlinkOdometry {
+  /// us since the UNIX epoch on the run clock: the time of the IMU sample the pose is for
+  /// (not the send time; docs/integration.md "Time and delay").
   std::uint64_t time_usec = 0;
   std::array<float, 3> position{};      ///< x, y, z in frame_id
   std::array<float, 4> q{1, 0, 0, 0};   ///< w, x, y, z: frame_id <- child_frame_id
@@ -128,7 +130,7 @@ struct MavlinkOdometry {
   std::array<float, 21> velocity_covariance{};
   std::uint8_t frame_id = kMavFrameLocalFrd;
   std::uint8_t child_frame_id = kMavFrameBodyFrd;
-  std::uint8_t reset_counter = 0;
+  std::uint8_t reset_counter = 0;  ///< +1 on every jump of the estimate (filter reset, snap)
   std::uint8_t estimator_type = kMavEstimatorTypeLidar;
   std::int8_t quality = 0;
 };
@@ -148,8 +150,14 @@ struct MavlinkHeader {
   std::uint8_t component_id = kMavCompIdVisualInertialOdometry;
 };
 
-/// quality from tracking status: tracking 100, degraded 50, IMU-only 10, initializing 0
-/// (unknown), reset -1 (failed).
+/// ODOMETRY.quality (common.xml: -1 failed, 0 unknown, 1 worst .. 100 best).
+inline constexpr std::int8_t kQualityTracking = 100;
+inline constexpr std::int8_t kQualityDegraded = 50;
+inline constexpr std::int8_t kQualityImuOnly = 10;
+inline constexpr std::int8_t kQualityFailed = -1;
+/// quality from tracking status: tracking 100; degraded and the one pose after a reset 50 (the
+/// reset is told by reset_counter); IMU-only 10; initializing -1 (failed: no estimate yet, so
+/// ArduPilot and PX4 ignore it at any minimum-quality setting).
 [[nodiscard]] std::int8_t mavlink_quality(PoseStatus status) noexcept;
 /// Heartbeat system_status from tracking status.
 [[nodiscard]] std::uint8_t mavlink_system_status(PoseStatus status) noexcept;

@@ -33,7 +33,7 @@ inline constexpr std::uint8_t kPoseStatusCount = 5;
 struct PoseSample {
   TimeNs time = 0;  ///< sensor clock (the IMU sample's time), ns since the epoch
   PoseStatus status = PoseStatus::kInitializing;
-  std::uint8_t reset_counter = 0;                 ///< bumped on every filter reset (wraps)
+  std::uint8_t reset_counter = 0;                 ///< bumped on every jump: filter reset or snap (wraps)
   std::array<double, 3> position{};               ///< m, world
   std::array<double, 4> orientation{1, 0, 0, 0};  ///< w, x, y, z: world <- body
   std::array<double, 3> velocity{};               ///< m/s, world
