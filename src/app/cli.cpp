@@ -27,7 +27,7 @@ po::options_description replay_options(CliOptions& o, std::string& speed) {
       "speed", po::value(&speed)->default_value("max"), "realtime | N (x real time) | max")(
       "deterministic", po::bool_switch(&o.deterministic),
       "one thread, timestamp order (bit-exact output)")("no-progress", "no progress bar")(
-      "publish", "also send the IMU-rate poses to output.destination (output.format)");
+      "publish", "also send the IMU-rate poses to the output streams (output.streams, or output.destination / output.format)");
   return d;
 }
 

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -203,6 +204,10 @@ TEST(pipeline_stream_links, AFullSerialLineDropsAndCountsWithoutDelayingOtherStr
     ++frames;
   }
   EXPECT_EQ(frames, end.sent + end.heartbeats);
+  std::cout << "[measured] full serial line: " << end.sent << " ODOMETRY + " << end.heartbeats
+            << " HEARTBEAT written (" << end.sink.partial << " in parts), "
+            << end.sink.would_block << " dropped; UDP beside it " << received << "/" << kSamples
+            << " in " << seconds << " s\n";
 }
 
 }  // namespace
