@@ -4,6 +4,10 @@
 
 namespace lins::pipeline {
 
+static_assert(kMavlinkMaxFrameSize <= kMaxSinkFrame && kPoseMessageSize <= kMaxSinkFrame &&
+                  kStatusMessageSize <= kMaxSinkFrame,
+              "every message of a stream fits the sink's pending-rest buffer");
+
 PoseFormat parse_pose_format(const std::string& text) {
   if (text == "linsd") return PoseFormat::kLinsd;
   if (text == "mavlink") return PoseFormat::kMavlink;
