@@ -62,6 +62,11 @@ target_include_directories(lins_options INTERFACE
 add_library(lins_common INTERFACE)
 target_link_libraries(lins_common INTERFACE lins_options)
 
+# The navigation kernel (include/lins/nav): SO(3), the midpoint strapdown step and the IMU ring,
+# header-only, below the estimator, mapping and fusion layers that all use it.
+add_library(lins_nav INTERFACE)
+target_link_libraries(lins_nav INTERFACE lins_common Eigen3::Eigen)
+
 # Layers, in dependency order. Each subdirectory defines its own library target.
 foreach(dir drivers src/core src/io src/estimator src/mapping src/fusion src/pipeline src/app tools)
   if(EXISTS "${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt")

@@ -6,11 +6,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "lins/common/angles.hpp"
+
 namespace lins {
 
 namespace {
-
-inline constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 [[nodiscard]] bool valid_angle(double deg) noexcept {
   return std::isfinite(deg) && std::abs(deg) <= 90.0;

@@ -2,6 +2,8 @@
 
 #include <numbers>
 
+#include "lins/common/angles.hpp"
+
 namespace lins {
 namespace {
 
@@ -17,8 +19,6 @@ constexpr std::array<double, kVlp16Lasers> kVlp16VerticalMm = {
     11.2, -0.7, 9.7, -2.2, 8.1, -3.7, 6.6, -5.1, 5.1, -6.6, 3.7, -8.1, 2.2, -9.7, 0.7, -11.2};
 constexpr std::array<double, kVlp16Lasers> kHiResVerticalMm = {
     7.4, -0.9, 6.5, -1.8, 5.5, -2.7, 4.6, -3.7, 3.7, -4.6, 2.7, -5.5, 1.8, -6.5, 0.9, -7.4};
-
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 bool is_hires(LidarModel model) noexcept {
   return model == LidarModel::kVlp16HiRes;

@@ -5,12 +5,12 @@
 #include "drivers/xsens/earth_frames.hpp"
 #include "drivers/xsens/mtdata2_numbers.hpp"
 #include "drivers/xsens/utc_time.hpp"
+#include "lins/common/angles.hpp"
 
 namespace lins::xsens {
 namespace {
 
 constexpr std::size_t kPacketHeaderSize = 3;  // XDI u16 + size u8
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 enum class PacketResult : std::uint8_t { kDecoded, kUnknown, kSizeMismatch, kBadFrame };
 

@@ -11,6 +11,7 @@
 
 #include "atomic_file.hpp"
 #include "drivers/xsens/xsens_device_configurator.hpp"
+#include "lins/common/steady_clock.hpp"
 #include "lins/io/serial_source.hpp"
 #include "lins/io/udp_source.hpp"
 #include "lins/pipeline/sd_notify.hpp"
@@ -33,12 +34,6 @@ std::atomic<bool> g_save{false};  ///< SIGUSR1: save the map now (the mapping th
 
 extern "C" void on_save_signal(int /*sig*/) {
   g_save.store(true, std::memory_order_release);
-}
-
-TimeNs steady_now() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
 }
 
 io::UdpSourceOptions udp_options(const LidarConfig& l, std::uint16_t port) {
@@ -65,7 +60,7 @@ class ConfiguredSerial final : public io::Source {
     const bool open = serial_.is_open();
     if (open && !was_open_) {
       framer_.reset();
-      configurator_.start(steady_now());
+      configurator_.start(steady_ns());
       spdlog::info("xsens: configuring the device on {}", serial_.name());
       reported_ = false;
     }
@@ -73,9 +68,9 @@ class ConfiguredSerial final : public io::Source {
     if (!open || reported_) return st;
     if (st == io::ReadStatus::kOk) {
       framer_.push(out.data,
-                   [this](const xsens::XbusFrame& f) { configurator_.on_frame(f, steady_now()); });
+                   [this](const xsens::XbusFrame& f) { configurator_.on_frame(f, steady_ns()); });
     }
-    configurator_.on_time(steady_now());
+    configurator_.on_time(steady_ns());
     const ByteSpan cmd = configurator_.take_output();
     if (!cmd.empty() && !serial_.write(cmd)) spdlog::warn("xsens: cannot write to the device");
     if (configurator_.done()) {

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "lins/common/steady_clock.hpp"
 #include "lins/io/mtb_source.hpp"
 #include "processing_chain.hpp"
 #include "replay_sources.hpp"
@@ -17,12 +18,6 @@
 
 namespace lins::app {
 namespace {
-
-std::int64_t steady_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
 
 /// The deterministic replay: one thread, lidar datagrams and IMU samples merged by time.
 class DeterministicReplay {

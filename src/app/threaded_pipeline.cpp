@@ -7,6 +7,7 @@
 #include <optional>
 #include <thread>
 
+#include "lins/common/steady_clock.hpp"
 #include "sensor_frontends.hpp"
 #include "sensor_watch.hpp"
 
@@ -17,12 +18,6 @@ using namespace std::chrono_literals;
 using pipeline::OverflowPolicy;
 using pipeline::PushResult;
 using pipeline::SpscRing;
-
-std::int64_t steady_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
 
 /// Replay pacing: data time t is due at wall start + (t - t0) / speed.
 class Pacer {

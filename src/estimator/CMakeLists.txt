@@ -14,7 +14,7 @@ add_library(lins_estimator STATIC
   segmentation.cpp
   lidar_residuals.cpp
   voxel_downsampler.cpp)
-target_link_libraries(lins_estimator PUBLIC lins_common Eigen3::Eigen)
+target_link_libraries(lins_estimator PUBLIC lins_nav Eigen3::Eigen)
 
 # Feature extraction hot loops: -O3 vectorises the straight per-point passes (curvature, beam
 # rejection, labels) and -fno-math-errno lets sqrt inline as one instruction. Neither changes

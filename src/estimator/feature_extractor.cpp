@@ -6,10 +6,10 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "lins/common/angles.hpp"
+
 namespace lins::estimator {
 namespace {
-
-constexpr float kDegToRad = std::numbers::pi_v<float> / 180.F;
 
 std::uint32_t columns_from(const LidarGeometry& g, const FeatureParams& p) {
   if (p.columns > 0) return p.columns;
@@ -32,14 +32,14 @@ FeatureExtractor::FeatureExtractor(const LidarGeometry& geometry, const FeatureP
     throw std::invalid_argument("FeatureExtractor: bad ring or column count");
   }
   for (std::uint32_t r = 0; r < rows_; ++r) {
-    if (geometry.ring_elevation_rad[r] < params.ground_max_elevation_deg * kDegToRad) {
+    if (geometry.ring_elevation_rad[r] < params.ground_max_elevation_deg * kDegToRadF) {
       ground_rings_ = r + 1;
     }
   }
-  max_ground_slope_rad_ = params.ground_max_slope_deg * kDegToRad;
+  max_ground_slope_rad_ = params.ground_max_slope_deg * kDegToRadF;
   tan_ground_slope_ = std::tan(max_ground_slope_rad_);
-  mount_rad_ = params.sensor_mount_angle_deg * kDegToRad;
-  const float cot_theta = 1.F / std::tan(params.segment_theta_deg * kDegToRad);
+  mount_rad_ = params.sensor_mount_angle_deg * kDegToRadF;
+  const float cot_theta = 1.F / std::tan(params.segment_theta_deg * kDegToRadF);
   const float h_res = 2.F * std::numbers::pi_v<float> / static_cast<float>(cols_);
   h_cos_ = std::cos(h_res);
   h_sin_cot_ = std::sin(h_res) * cot_theta;

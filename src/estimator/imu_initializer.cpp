@@ -11,7 +11,7 @@ Mat3 roll_pitch_from_specific_force(const Vec3& f) {
       .toRotationMatrix();
 }
 
-std::optional<ImuInitialization> initialize_from_imu(const ImuRing& imu, TimeNs t_end,
+std::optional<ImuInitialization> initialize_from_imu(const nav::ImuRing& imu, TimeNs t_end,
                                                      const InitParams& init,
                                                      const FilterParams& filter) {
   const TimeNs window = from_seconds(init.window_s);

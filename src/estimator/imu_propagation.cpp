@@ -41,16 +41,7 @@ NoiseJacobian noise_jacobian(const Mat3& r) {
 }
 
 void propagate_nominal(LocalState& x, const ImuReading& r0, const ImuReading& r1, double dt) {
-  const Vec3 w_mid = 0.5 * (r0.gyro + r1.gyro) - x.bg;
-  const Mat3 r_begin = x.q.toRotationMatrix();
-  const Quat q_end = (x.q * exp_quat(w_mid * dt)).normalized();
-  const Mat3 r_end = q_end.toRotationMatrix();
-  const Vec3 a0 = r_begin * (r0.accel - x.ba) + x.g;
-  const Vec3 a1 = r_end * (r1.accel - x.ba) + x.g;
-  const Vec3 a_mid = 0.5 * (a0 + a1);
-  x.p += x.v * dt + 0.5 * a_mid * dt * dt;
-  x.v += a_mid * dt;
-  x.q = q_end;
+  nav::midpoint_step(x, r0, r1, dt);
 }
 
 void propagate_covariance(StateCov& p, const LocalState& x_begin, const ImuReading& r0,

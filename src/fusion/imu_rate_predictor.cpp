@@ -3,20 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lins/nav/so3.hpp"
+
 namespace lins::fusion {
 
 namespace {
-
-Eigen::Vector3d rot_log(const Eigen::Matrix3d& r) {
-  const Eigen::AngleAxisd aa(r);
-  return aa.axis() * aa.angle();
-}
-
-Eigen::Matrix3d rot_exp(const Eigen::Vector3d& w) {
-  const double th = w.norm();
-  if (th < 1e-12) return Eigen::Matrix3d::Identity();
-  return Eigen::AngleAxisd(th, w / th).toRotationMatrix();
-}
 
 /// Shrinks `offset` toward zero by the exponential decay over dt, at most `max_step` in norm.
 /// Returns the change applied.
@@ -62,17 +53,6 @@ bool finite_state(const NavState& n) {
 ImuRatePredictor::ImuRatePredictor(const PredictorParams& params)
     : params_(params), ring_(std::max<std::uint32_t>(params.ring_capacity, 2U)) {}
 
-void ImuRatePredictor::push(const ImuSample& s) {
-  const auto cap = static_cast<std::uint32_t>(ring_.size());
-  if (size_ == cap) {
-    ring_[head_] = s;  // overwrite the oldest
-    head_ = (head_ + 1U) % cap;
-  } else {
-    ring_[(head_ + size_) % cap] = s;
-    ++size_;
-  }
-}
-
 void ImuRatePredictor::blend_step(double dt) {
   if (!(dt > 0.0)) return;
   const Eigen::Vector3d dp =
@@ -84,17 +64,17 @@ void ImuRatePredictor::blend_step(double dt) {
 PublishedPose ImuRatePredictor::process_imu(const ImuSample& s) {
   if (!finite_sample(s)) {
     ++rejected_samples_;
-    if (size_ == 0) return finite_or_last_good(PublishedPose{});
-    ImuSample held = at(size_ - 1);  // republish at the sample's time, do not integrate
+    if (ring_.empty()) return finite_or_last_good(PublishedPose{});
+    ImuSample held = ring_.back();  // republish at the sample's time, do not integrate
     held.time = std::max(held.time, s.time);
     return finite_or_last_good(make_output(held));
   }
-  if (size_ > 0 && s.time <= at(size_ - 1).time) {
-    return finite_or_last_good(make_output(at(size_ - 1)));  // out of order: do not integrate
+  if (!ring_.empty() && s.time <= ring_.back().time) {
+    return finite_or_last_good(make_output(ring_.back()));  // out of order: do not integrate
   }
-  const bool has_prev = size_ > 0;
-  const ImuSample prev = has_prev ? at(size_ - 1) : s;
-  push(s);
+  const bool has_prev = !ring_.empty();
+  const ImuSample prev = has_prev ? ring_.back() : s;
+  ring_.push(s);  // when full, the oldest sample is dropped
   if (have_estimate_ && has_prev && current_.time < s.time) {
     propagate(current_, current_.time > prev.time ? interpolate(prev, s, current_.time) : prev, s);
     blend_step(to_seconds(s.time - prev.time));
@@ -126,15 +106,16 @@ void ImuRatePredictor::process_estimate(const NavState& state,
   }
   NavState n = state;
   // Re-propagate with every buffered sample after the estimate's time.
-  std::uint32_t i = 0;
-  while (i < size_ && at(i).time <= state.time) ++i;
-  if (i == 0 && size_ > 0) {
+  std::size_t i = 0;
+  while (i < ring_.size() && ring_[i].time <= state.time) ++i;
+  if (i == 0 && !ring_.empty()) {
     ++too_old_;  // older than the ring: propagate from the oldest sample we still have
-    n.time = at(0).time;
+    n.time = ring_.front().time;
   }
-  for (; i < size_; ++i) {
-    const ImuSample& b = at(i);
-    const ImuSample a = (i > 0 && at(i - 1).time <= n.time) ? interpolate(at(i - 1), b, n.time) : b;
+  for (; i < ring_.size(); ++i) {
+    const ImuSample& b = ring_[i];
+    const ImuSample a =
+        (i > 0 && ring_[i - 1].time <= n.time) ? interpolate(ring_[i - 1], b, n.time) : b;
     if (a.time < b.time) propagate(n, a, b);
   }
   const bool finite_now = finite_state(current_) && offset_p_.allFinite() && offset_rot_.allFinite();
@@ -146,9 +127,9 @@ void ImuRatePredictor::process_estimate(const NavState& state,
   } else {
     // Keep the published pose where it is: the difference becomes an offset blended out later.
     const Eigen::Vector3d published_p = current_.p + offset_p_;
-    const Eigen::Matrix3d published_r = rot_exp(offset_rot_) * current_.q.toRotationMatrix();
+    const Eigen::Matrix3d published_r = nav::exp_so3(offset_rot_) * current_.q.toRotationMatrix();
     offset_p_ = published_p - n.p;
-    offset_rot_ = rot_log(published_r * n.q.toRotationMatrix().transpose());
+    offset_rot_ = nav::log_so3(published_r * n.q.toRotationMatrix().transpose());
   }
   offset_velocity_.setZero();
   if (reset) {
@@ -171,7 +152,8 @@ PublishedPose ImuRatePredictor::make_output(const ImuSample& s) const {
     return out;
   }
   out.p = current_.p + offset_p_;
-  out.q = Eigen::Quaterniond(rot_exp(offset_rot_) * current_.q.toRotationMatrix()).normalized();
+  out.q =
+      Eigen::Quaterniond(nav::exp_so3(offset_rot_) * current_.q.toRotationMatrix()).normalized();
   out.v = current_.v + offset_velocity_;
   out.omega = Eigen::Vector3d(s.gyro[0], s.gyro[1], s.gyro[2]) - current_.bg;
   const double age = std::max(0.0, to_seconds(s.time - estimate_time_));

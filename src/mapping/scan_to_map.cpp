@@ -4,21 +4,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lins/nav/so3.hpp"
+
 namespace lins::mapping {
 
 namespace {
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
-
-Eigen::Matrix3d so3_exp(const Eigen::Vector3d& w) {
-  const double th = w.norm();
-  if (th < 1e-12) return Eigen::Matrix3d::Identity() + skew(w);
-  return Eigen::AngleAxisd(th, w / th).toRotationMatrix();
-}
 
 /// Centroid and scatter matrix of the neighbours.
 void spread(const Neighbours& nb, Eigen::Vector3d& c, Eigen::Matrix3d& cov) {
@@ -212,7 +202,7 @@ ScanToMapResult ScanToMapMatcher::match(const Eigen::Isometry3d& guess,
       res.ok = false;
       return res;
     }
-    res.pose.linear() = res.pose.linear() * so3_exp(dx.head<3>());
+    res.pose.linear() = res.pose.linear() * nav::exp_so3(dx.head<3>());
     res.pose.translation() += dx.tail<3>();
     const Eigen::Isometry3d moved = searched_at.inverse() * res.pose;
     search = moved.translation().norm() > params_.reassociate_translation ||

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <random>
 
-#include "lins/estimator/so3.hpp"
+#include "lins/nav/so3.hpp"
 
 namespace lins::estimator::test {
 
@@ -97,7 +97,8 @@ void score(const Sequence& seq, RunSummary& summary) {
     const double et = (gt_lio.translation() - r.pose.translation()).norm();
     summary.max_translation_error = std::max(summary.max_translation_error, et);
     summary.final_translation_error = et;
-    summary.final_rotation_error = log_so3(gt_lio.linear().transpose() * r.pose.linear()).norm();
+    summary.final_rotation_error =
+        nav::log_so3(gt_lio.linear().transpose() * r.pose.linear()).norm();
   }
 }
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "lins/estimator/lidar_inertial_odometry.hpp"
-#include "lins/estimator/so3.hpp"
+#include "lins/nav/so3.hpp"
 #include "tests/estimator/lio_harness.hpp"
 #include "tools/lins-sim/imu_model.hpp"
 #include "tools/lins-sim/lidar_scanner.hpp"
@@ -116,7 +116,7 @@ int main(int argc, char** argv) {
     const Eigen::Vector3d p_gt = world_lio.inverse() * gt.p;
     const Eigen::Matrix3d r_gt = world_lio.linear().transpose() * gt.R;
     final_err = (p_gt - r.pose.translation()).norm();
-    final_rot = estimator::log_so3(r_gt.transpose() * r.pose.linear()).norm();
+    final_rot = nav::log_so3(r_gt.transpose() * r.pose.linear()).norm();
   };
 
   for (TimeNs t = o.start_time; t < end; t += spec.sequence_ns) {

@@ -5,14 +5,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "lins/common/angles.hpp"
 #include "tools/lins-eval/alignment.hpp"
 #include "tools/lins-eval/metrics.hpp"
 #include "tools/lins-eval/tum.hpp"
 
 namespace lins::eval {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 // A 2 minute drive at 5 m/s: straight, a curve, climbing slightly, 10 Hz.
 std::vector<TumPose> make_gt() {
@@ -93,7 +92,7 @@ TEST(EvalMetrics, RigidRotationAndOffsetVanishAfterAnchoringAndAlignment) {
   const auto gt = make_gt();
   auto est = gt;
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = (Eigen::AngleAxisd(35.0 * kDeg, Eigen::Vector3d::UnitZ())).toRotationMatrix();
+  t.linear() = (Eigen::AngleAxisd(35.0 * kDegToRad, Eigen::Vector3d::UnitZ())).toRotationMatrix();
   t.translation() = Eigen::Vector3d(12.0, -7.0, 3.0);
   for (auto& p : est) {
     const Eigen::Isometry3d m = t * p.pose();
@@ -123,7 +122,7 @@ TEST(EvalMetrics, ConstantOffsetIsRemovedByAnchoringNotIgnoredByRawAte) {
 TEST(EvalMetrics, ReportsHeadingDriftPerHundredMetres) {
   std::vector<TumPose> gt;
   std::vector<TumPose> est;
-  const double k = 0.5 * kDeg / 100.0;  // 0.5 deg per 100 m
+  const double k = 0.5 * kDegToRad / 100.0;  // 0.5 deg per 100 m
   Eigen::Vector3d pe = Eigen::Vector3d::Zero();
   for (int i = 0; i <= 600; ++i) {  // 300 m at 5 m/s, 10 Hz, straight along x
     TumPose g;
@@ -142,7 +141,7 @@ TEST(EvalMetrics, ReportsHeadingDriftPerHundredMetres) {
   EXPECT_NEAR(r.rpe_rotation_deg_per_100m, 0.5, 1e-6);
   EXPECT_NEAR(r.end_yaw_drift_deg, 0.5 * 3.0, 1e-6);
   ASSERT_EQ(r.relative.size(), 2U);  // 100 and 200 m segments fit in 300 m
-  EXPECT_GT(r.end_drift_m, 0.5 * 300.0 * 3.0 * kDeg / 2.0 * 0.9);  // lateral error ~ k L^2 / 2
+  EXPECT_GT(r.end_drift_m, 0.5 * 300.0 * 3.0 * kDegToRad / 2.0 * 0.9);  // lateral error ~ k L^2 / 2
 }
 
 TEST(EvalMetrics, InterpolatesGroundTruthBetweenSamples) {

@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "lins/common/steady_clock.hpp"
 #include "lins/pipeline/spsc_ring.hpp"
 
 namespace lins::pipeline {
@@ -83,12 +84,6 @@ BENCHMARK(BM_RingTwoThreads)
 
 namespace lins::app {
 namespace {
-
-std::int64_t steady_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
 
 // Latency from an IMU sample entering the output stage (predictor + publisher) to its datagram
 // handed to the socket (sendto returned), with a 10 Hz estimate re-propagated over the ring.

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "lins/common/angles.hpp"
 #include "lins/core/config_loader.hpp"
 #include "tools/lins-sim/metadata.hpp"
 
@@ -62,17 +63,16 @@ TEST(SimConfig, CarriesTheTrueExtrinsicComposedWithTheRequestedError) {
                              c.extrinsic.quaternion[1], c.extrinsic.quaternion[2]);
   const Eigen::Vector3d t(c.extrinsic.translation[0], c.extrinsic.translation[1],
                           c.extrinsic.translation[2]);
-  constexpr double kDeg = 3.14159265358979323846 / 180.0;
-  const Eigen::Matrix3d r_err = (Eigen::AngleAxisd(1.5 * kDeg, Eigen::Vector3d::UnitZ()) *
-                                 Eigen::AngleAxisd(-1.0 * kDeg, Eigen::Vector3d::UnitY()) *
-                                 Eigen::AngleAxisd(1.0 * kDeg, Eigen::Vector3d::UnitX()))
+  const Eigen::Matrix3d r_err = (Eigen::AngleAxisd(1.5 * kDegToRad, Eigen::Vector3d::UnitZ()) *
+                                 Eigen::AngleAxisd(-1.0 * kDegToRad, Eigen::Vector3d::UnitY()) *
+                                 Eigen::AngleAxisd(1.0 * kDegToRad, Eigen::Vector3d::UnitX()))
                                     .toRotationMatrix();
   // The written (10-digit) quaternion: within 1e-9 of R_error * R_true.
   EXPECT_LT((q.toRotationMatrix() * truth.linear().transpose() - r_err).norm(), 1e-8);
   EXPECT_LT((t - truth.translation() - o.config_extrinsic_error_m).norm(), 1e-9);
   const double angle = Eigen::AngleAxisd(q.toRotationMatrix() * truth.linear().transpose()).angle();
   EXPECT_NEAR(angle, Eigen::AngleAxisd(r_err).angle(), 1e-8);
-  EXPECT_GT(angle, 2.0 * kDeg);
+  EXPECT_GT(angle, 2.0 * kDegToRad);
   const std::string meta = make_meta_json(o, SimSummary{});
   EXPECT_NE(meta.find("\"configured_lidar_in_imu\""), std::string::npos);
   EXPECT_NE(meta.find("\"translation_m\": [0.05, -0.04, 0.05]"), std::string::npos);

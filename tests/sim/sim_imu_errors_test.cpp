@@ -10,6 +10,7 @@
 
 #include "drivers/xsens/mtdata2_decoder.hpp"
 #include "drivers/xsens/xbus_framer.hpp"
+#include "lins/common/angles.hpp"
 #include "tools/lins-sim/imu_model.hpp"
 #include "tools/lins-sim/metadata.hpp"
 #include "tools/lins-sim/simulator.hpp"
@@ -17,13 +18,12 @@
 namespace lins::sim {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 const ImuNoiseModel kNoNoise{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 
 TEST(SimImuErrors, RealisticDrawsStayWithinTheirBoundsAndFollowTheSeed) {
   const ImuErrorSpec spec = imu_error_spec(ImuErrorMode::kRealistic);
   EXPECT_EQ(spec.scale_max, 0.003);
-  EXPECT_NEAR(spec.misalignment_max_rad, 0.1 * kDeg, 1e-15);
+  EXPECT_NEAR(spec.misalignment_max_rad, 0.1 * kDegToRad, 1e-15);
   const ImuErrorModel a = draw_imu_errors(spec, 1);
   const ImuErrorModel b = draw_imu_errors(spec, 1);
   const ImuErrorModel c = draw_imu_errors(spec, 2);
@@ -32,8 +32,8 @@ TEST(SimImuErrors, RealisticDrawsStayWithinTheirBoundsAndFollowTheSeed) {
   for (const TriadErrors* e : {&a.accel, &a.gyro, &c.accel, &c.gyro}) {
     EXPECT_LE(e->scale.cwiseAbs().maxCoeff(), 0.003);
     EXPECT_GT(e->scale.cwiseAbs().maxCoeff(), 0.0003);
-    EXPECT_LE(e->misalignment.cwiseAbs().maxCoeff(), 0.1 * kDeg);
-    EXPECT_GT(e->misalignment.cwiseAbs().maxCoeff(), 0.01 * kDeg);
+    EXPECT_LE(e->misalignment.cwiseAbs().maxCoeff(), 0.1 * kDegToRad);
+    EXPECT_GT(e->misalignment.cwiseAbs().maxCoeff(), 0.01 * kDegToRad);
     EXPECT_EQ(e->misalignment.diagonal().norm(), 0.0);
     EXPECT_GE(e->gauss_markov_tau_s, 60.0);
     EXPECT_LE(e->gauss_markov_tau_s, 300.0);
@@ -54,7 +54,7 @@ TEST(SimImuErrors, RealisticDrawsStayWithinTheirBoundsAndFollowTheSeed) {
 TEST(SimImuErrors, ScaleAndMisalignmentMultiplyTheTrueSignals) {
   ImuErrorSpec spec;
   spec.scale_max = 0.003;
-  spec.misalignment_max_rad = 0.1 * kDeg;
+  spec.misalignment_max_rad = 0.1 * kDegToRad;
   const ImuErrorModel e = draw_imu_errors(spec, 9);
   ImuModel imu(kNoNoise, 400.0, 9, e);
   TrajectoryState s;
@@ -130,7 +130,7 @@ TEST(SimImuErrors, DecodedFramesCarryTheDrawnScaleAndMisalignment) {
   o.imu_rate_hz = 200.0;
   o.imu_errors = ImuErrorMode::kNone;
   o.imu_scale_error_max = 0.003;
-  o.imu_misalignment_max_rad = 0.1 * kDeg;
+  o.imu_misalignment_max_rad = 0.1 * kDegToRad;
   FrameSink sink;
   (void)run_simulation(o, sink);
   const ImuErrorModel e = o.imu_error_model();

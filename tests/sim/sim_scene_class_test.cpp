@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "lins/common/angles.hpp"
 #include "tests/sim/sim_scene_probe.hpp"
 #include "tools/lins-sim/scene_layouts.hpp"
 #include "tools/lins-sim/sim_world.hpp"
@@ -13,7 +14,6 @@
 namespace lins::sim {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kLidarHeight = 1.8;  // IMU 1 m over the road + the default 0.8 m extrinsic
 
 // The path states of one lap every `step` m (all laps are the same loop).
@@ -140,8 +140,8 @@ TEST(SimSceneClass, HillForestAndRuralSlopesReach8DegAndStayBelow12) {
         route_max = std::max(route_max, w.road->eval(s.p).gradient.norm());
       }
       const std::string what = scene_kind_name(kind) + " seed " + std::to_string(seed);
-      EXPECT_GE(route_max, std::tan(8.0 * kDeg)) << what;
-      EXPECT_LE(w.road->max_slope(), std::tan(12.0 * kDeg)) << what;
+      EXPECT_GE(route_max, std::tan(8.0 * kDegToRad)) << what;
+      EXPECT_LE(w.road->max_slope(), std::tan(12.0 * kDegToRad)) << what;
       const GridSpec& g = w.scene->grid();
       double ground_max = 0.0;
       for (int iy = 0; iy < g.ny; ++iy) {
@@ -154,7 +154,7 @@ TEST(SimSceneClass, HillForestAndRuralSlopesReach8DegAndStayBelow12) {
           ground_max = std::max(ground_max, std::hypot(gx, gy));
         }
       }
-      EXPECT_LE(ground_max, std::tan(12.0 * kDeg)) << what;
+      EXPECT_LE(ground_max, std::tan(12.0 * kDegToRad)) << what;
     }
   }
 }

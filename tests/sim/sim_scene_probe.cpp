@@ -4,15 +4,16 @@
 #include <cmath>
 #include <numbers>
 
+#include "lins/common/angles.hpp"
+
 namespace lins::sim::test {
 
 std::vector<ProbeReturn> probe_ring(const Scene& scene, const Eigen::Vector3d& origin) {
-  constexpr double kDeg = std::numbers::pi / 180.0;
   std::vector<ProbeReturn> out;
   for (int e = 0; e < 16; ++e) {
-    const double el = (-15.0 + 2.0 * e) * kDeg;
+    const double el = (-15.0 + 2.0 * e) * kDegToRad;
     for (int a = 0; a < 360; ++a) {
-      const double az = a * kDeg;
+      const double az = a * kDegToRad;
       const Eigen::Vector3d d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
                               std::sin(el));
       const RayHit h = scene.raycast(origin, d, 100.0);

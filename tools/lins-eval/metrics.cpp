@@ -6,12 +6,11 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "lins/common/angles.hpp"
 #include "tools/lins-eval/alignment.hpp"
 
 namespace lins::eval {
 namespace {
-
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 Eigen::Isometry3d interpolate(const TumPose& a, const TumPose& b, TimeNs t) {
   const double u = b.time == a.time

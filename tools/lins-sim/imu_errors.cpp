@@ -4,12 +4,12 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "lins/common/angles.hpp"
 #include "tools/lins-sim/random.hpp"
 
 namespace lins::sim {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr std::uint64_t kImuErrorDraws = 0x494D552D455252ULL;  // "IMU-ERR": own stream
 
 // MTi-G-710 class magnitudes (1-sigma bias instability ~40 ug and ~10 deg/h; warm-up drift up
@@ -90,7 +90,7 @@ ImuErrorSpec imu_error_spec(ImuErrorMode mode) {
   ImuErrorSpec s;
   if (mode == ImuErrorMode::kRealistic) {
     s.scale_max = 0.003;
-    s.misalignment_max_rad = 0.1 * kDeg;
+    s.misalignment_max_rad = 0.1 * kDegToRad;
     s.gauss_markov = true;
     s.drift = true;
   }

@@ -7,6 +7,7 @@
 
 #include "drivers/robosense/rs16_encoder.hpp"
 #include "drivers/velodyne/vlp16_encoder.hpp"
+#include "lins/common/angles.hpp"
 
 namespace lins::sim {
 namespace {
@@ -162,7 +163,6 @@ std::array<std::uint8_t, 1248> build_difop_packet(const LidarSensorSpec& spec, T
   d.difop_port = spec.aux_port;
   d.return_mode = spec.dual ? rs16::kReturnModeDual : rs16::kReturnModeStrongest;
   d.utc_ns = t;
-  constexpr double kRadToDeg = 57.29577951308232;
   for (std::size_t i = 0; i < 16; ++i) d.vertical_angles_deg[i] = spec.elevation_rad[i] * kRadToDeg;
   return encode_rs16_difop(d);
 }

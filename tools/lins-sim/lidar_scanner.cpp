@@ -4,10 +4,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "lins/common/angles.hpp"
+
 namespace lins::sim {
-namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
-}
+namespace {}
 
 LidarScanner::LidarScanner(const LidarSensorSpec& spec, const Scene& scene,
                            const Trajectory& trajectory, const Eigen::Isometry3d& lidar_in_imu,
@@ -37,12 +37,12 @@ double LidarScanner::azimuth_deg(TimeNs t) const noexcept {
 
 Eigen::Vector3d LidarScanner::beam_direction(std::size_t laser, double az_deg) const noexcept {
   const double w = spec_.elevation_rad[laser];
-  const double a = az_deg * kDeg;
+  const double a = az_deg * kDegToRad;
   return {std::cos(w) * std::cos(a), -std::cos(w) * std::sin(a), std::sin(w)};
 }
 
 Eigen::Vector3d LidarScanner::beam_origin(std::size_t laser, double az_deg) const noexcept {
-  const double a = az_deg * kDeg;
+  const double a = az_deg * kDegToRad;
   return {spec_.horizontal_offset_m * std::cos(a), -spec_.horizontal_offset_m * std::sin(a),
           spec_.vertical_offset_m[laser]};
 }

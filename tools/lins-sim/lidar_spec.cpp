@@ -5,6 +5,7 @@
 #include "drivers/robosense/rs16_timing.hpp"
 #include "drivers/velodyne/vlp16_calibration.hpp"
 #include "drivers/velodyne/vlp16_timing.hpp"
+#include "lins/common/angles.hpp"
 
 namespace lins::sim {
 
@@ -29,10 +30,9 @@ LidarSensorSpec rs16_spec(bool dual) {
   LidarSensorSpec s;
   s.model = LidarModel::kRs16;
   s.dual = dual;
-  constexpr double kDeg = std::numbers::pi / 180.0;
   for (std::size_t i = 0; i < 8; ++i) {
-    s.elevation_rad[i] = (-15.0 + 2.0 * static_cast<double>(i)) * kDeg;     // ch1..8: -15..-1
-    s.elevation_rad[i + 8] = (15.0 - 2.0 * static_cast<double>(i)) * kDeg;  // ch9..16: +15..+1
+    s.elevation_rad[i] = (-15.0 + 2.0 * static_cast<double>(i)) * kDegToRad;     // ch1..8: -15..-1
+    s.elevation_rad[i + 8] = (15.0 - 2.0 * static_cast<double>(i)) * kDegToRad;  // ch9..16: +15..+1
   }
   s.horizontal_offset_m = 0.03825;
   const auto c = rs16_timing_constants(Rs16Timing::kStandard);

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "lins/common/angles.hpp"
 #include "tools/lins-sim/json_writer.hpp"
 
 namespace lins::sim {
@@ -103,7 +104,6 @@ std::vector<double> rows(const Eigen::Matrix3d& m) {
 
 Eigen::Vector3d rpy_deg(const Eigen::Matrix3d& r) {
   // R = Rz(yaw) Ry(pitch) Rx(roll).
-  constexpr double kRadToDeg = 57.29577951308232;
   return Eigen::Vector3d(std::atan2(r(2, 1), r(2, 2)), std::asin(-std::clamp(r(2, 0), -1.0, 1.0)),
                          std::atan2(r(1, 0), r(0, 0))) *
          kRadToDeg;

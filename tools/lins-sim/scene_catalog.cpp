@@ -7,13 +7,12 @@
 #include <stdexcept>
 #include <utility>
 
+#include "lins/common/angles.hpp"
 #include "tools/lins-sim/random.hpp"
 #include "tools/lins-sim/scene_layouts.hpp"
 
 namespace lins::sim {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 struct SiteParams {
   double margin;              ///< scene extent beyond the route, m
@@ -26,28 +25,28 @@ struct SiteParams {
 SiteParams site_params(SceneKind kind) {
   switch (kind) {
     case SceneKind::kCity:
-      return {110.0, 2.0, 0.4, 90.0, 0.01, 0.4 * kDeg, 0.4 * kDeg};
+      return {110.0, 2.0, 0.4, 90.0, 0.01, 0.4 * kDegToRad, 0.4 * kDegToRad};
     case SceneKind::kPort:
-      return {110.0, 2.0, 0.15, 150.0, 0.01, 0.3 * kDeg, 0.3 * kDeg};
+      return {110.0, 2.0, 0.15, 150.0, 0.01, 0.3 * kDegToRad, 0.3 * kDegToRad};
     case SceneKind::kPark:
-      return {100.0, 2.0, 0.8, 70.0, 0.015, 0.6 * kDeg, 0.6 * kDeg};
+      return {100.0, 2.0, 0.8, 70.0, 0.015, 0.6 * kDegToRad, 0.6 * kDegToRad};
     case SceneKind::kForest:
-      return {70.0, 2.0, 2.0, 60.0, 0.02, 1.0 * kDeg, 0.8 * kDeg};
+      return {70.0, 2.0, 2.0, 60.0, 0.02, 1.0 * kDegToRad, 0.8 * kDegToRad};
     case SceneKind::kParking:
-      return {20.0, 1.0, 0.0, 100.0, 0.005, 0.2 * kDeg, 0.2 * kDeg};
+      return {20.0, 1.0, 0.0, 100.0, 0.005, 0.2 * kDegToRad, 0.2 * kDegToRad};
     // The seeded classes' roads come from layout_road_field (road_amp, road_lambda unused).
     case SceneKind::kYard:
-      return {110.0, 2.0, 0.0, 0.0, 0.01, 0.3 * kDeg, 0.3 * kDeg};
+      return {110.0, 2.0, 0.0, 0.0, 0.01, 0.3 * kDegToRad, 0.3 * kDegToRad};
     case SceneKind::kHillForest:
-      return {105.0, 2.0, 0.0, 0.0, 0.02, 1.0 * kDeg, 0.8 * kDeg};
+      return {105.0, 2.0, 0.0, 0.0, 0.02, 1.0 * kDegToRad, 0.8 * kDegToRad};
     case SceneKind::kTunnel:
-      return {105.0, 2.0, 0.0, 0.0, 0.008, 0.3 * kDeg, 0.3 * kDeg};
+      return {105.0, 2.0, 0.0, 0.0, 0.008, 0.3 * kDegToRad, 0.3 * kDegToRad};
     case SceneKind::kCarPark:
-      return {20.0, 1.0, 0.0, 0.0, 0.005, 0.2 * kDeg, 0.2 * kDeg};
+      return {20.0, 1.0, 0.0, 0.0, 0.005, 0.2 * kDegToRad, 0.2 * kDegToRad};
     case SceneKind::kRural:
-      return {105.0, 2.0, 0.0, 0.0, 0.012, 0.5 * kDeg, 0.5 * kDeg};
+      return {105.0, 2.0, 0.0, 0.0, 0.012, 0.5 * kDegToRad, 0.5 * kDegToRad};
     case SceneKind::kOffRoad:
-      return {105.0, 2.0, 0.0, 0.0, 0.015, 1.5 * kDeg, 1.2 * kDeg};
+      return {105.0, 2.0, 0.0, 0.0, 0.015, 1.5 * kDegToRad, 1.2 * kDegToRad};
   }
   return {};
 }

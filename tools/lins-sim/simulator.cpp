@@ -5,13 +5,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "lins/common/angles.hpp"
 #include "tools/lins-sim/lidar_scanner.hpp"
 #include "tools/lins-sim/sim_world.hpp"
 
 namespace lins::sim {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 void track_motion(const ImuFrame& f, double t, SimSummary& s, Eigen::Vector3d& prev) {
   if (f.index == 0) {
@@ -28,9 +27,9 @@ void track_motion(const ImuFrame& f, double t, SimSummary& s, Eigen::Vector3d& p
 }
 
 Eigen::Matrix3d rotation_from_rpy_deg(const Eigen::Vector3d& rpy_deg) {
-  return (Eigen::AngleAxisd(rpy_deg.z() * kDeg, Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(rpy_deg.y() * kDeg, Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(rpy_deg.x() * kDeg, Eigen::Vector3d::UnitX()))
+  return (Eigen::AngleAxisd(rpy_deg.z() * kDegToRad, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(rpy_deg.y() * kDegToRad, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rpy_deg.x() * kDegToRad, Eigen::Vector3d::UnitX()))
       .toRotationMatrix();
 }
 

@@ -9,8 +9,8 @@
 
 #include "lins/common/time.hpp"
 #include "lins/estimator/estimator_params.hpp"
-#include "lins/estimator/imu_ring.hpp"
 #include "lins/estimator/robocentric_state.hpp"
+#include "lins/nav/imu_ring.hpp"
 
 namespace lins::estimator {
 
@@ -25,7 +25,8 @@ struct ImuInitialization {
 
 /// Uses the samples of `imu` with time in [t_end - window, t_end]. Empty while the window is not
 /// yet covered or the mean specific force is far from gravity.
-[[nodiscard]] std::optional<ImuInitialization> initialize_from_imu(const ImuRing& imu, TimeNs t_end,
+[[nodiscard]] std::optional<ImuInitialization> initialize_from_imu(const nav::ImuRing& imu,
+                                                                   TimeNs t_end,
                                                                    const InitParams& init,
                                                                    const FilterParams& filter);
 

@@ -6,14 +6,11 @@
 #include <Eigen/Core>
 
 #include "lins/estimator/robocentric_state.hpp"
+#include "lins/nav/strapdown.hpp"
 
 namespace lins::estimator {
 
-/// One bias-uncorrected IMU reading: a_m (specific force, m/s^2) and omega_m (rad/s).
-struct ImuReading {
-  Vec3 accel = Vec3::Zero();
-  Vec3 gyro = Vec3::Zero();
-};
+using nav::ImuReading;
 
 /// Continuous-time noise densities of w = [n_a, n_g, n_ba, n_bg] (Eq. (5)).
 struct ImuNoiseDensity {
@@ -33,7 +30,8 @@ using NoiseJacobian = Eigen::Matrix<double, kStateDim, 12>;
 /// Eq. (7): G_t for R = R_t^{b_k}.
 [[nodiscard]] NoiseJacobian noise_jacobian(const Mat3& r);
 
-/// Nominal-state midpoint step from reading r0 (at t) to r1 (at t + dt) on SO(3).
+/// Nominal-state midpoint step from reading r0 (at t) to r1 (at t + dt) on SO(3)
+/// (nav::midpoint_step).
 void propagate_nominal(LocalState& x, const ImuReading& r0, const ImuReading& r1, double dt);
 
 /// Eq. (10), (11): P <- (I + F dt) P (I + F dt)^T + (G dt) Q (G dt)^T, with Q = density^2 / dt

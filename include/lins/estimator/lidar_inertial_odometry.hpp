@@ -18,9 +18,9 @@
 #include "lins/estimator/estimator_params.hpp"
 #include "lins/estimator/feature_extractor.hpp"
 #include "lins/estimator/feature_voxel_map.hpp"
-#include "lins/estimator/imu_ring.hpp"
 #include "lins/estimator/odometry_result.hpp"
 #include "lins/estimator/robocentric_ieskf.hpp"
+#include "lins/nav/imu_ring.hpp"
 
 namespace lins::estimator {
 
@@ -87,7 +87,7 @@ class LidarInertialOdometry {
   FeatureExtractor extractor_;
   RobocentricIeskf filter_;
   Deskewer deskewer_;
-  ImuRing imu_;
+  nav::ImuRing imu_;
   FeatureSet raw_;       ///< current scan, distorted
   FeatureSet deskewed_;  ///< current scan, in the lidar frame at its end
   FeatureVoxelMap prev_edges_;

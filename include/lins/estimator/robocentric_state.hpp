@@ -5,9 +5,19 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "lins/estimator/so3.hpp"
+#include "lins/nav/so3.hpp"
 
 namespace lins::estimator {
+
+using nav::exp_quat;
+using nav::exp_so3;
+using nav::log_quat;
+using nav::log_so3;
+using nav::Mat3;
+using nav::Quat;
+using nav::right_jacobian;
+using nav::skew;
+using nav::Vec3;
 
 inline constexpr int kStateDim = 18;
 /// Error-state block offsets, in the order of Eq. (3): [dp, dv, dtheta, dba, dbg, dg].

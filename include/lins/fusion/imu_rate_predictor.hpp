@@ -7,11 +7,11 @@
 
 #include <Eigen/Core>
 #include <cstdint>
-#include <vector>
 
 #include "lins/common/imu_types.hpp"
 #include "lins/common/pose_status.hpp"
 #include "lins/fusion/nav_state.hpp"
+#include "lins/nav/imu_ring.hpp"
 
 namespace lins::fusion {
 
@@ -60,19 +60,13 @@ class ImuRatePredictor {
   [[nodiscard]] std::uint64_t nonfinite_outputs() const noexcept { return nonfinite_outputs_; }
 
  private:
-  [[nodiscard]] const ImuSample& at(std::uint32_t i) const {
-    return ring_[(head_ + i) % ring_.size()];
-  }
-  void push(const ImuSample& s);
   void blend_step(double dt);
   [[nodiscard]] PublishedPose make_output(const ImuSample& s) const;
   /// `out` when every value is finite; otherwise the last finite pose at out.time, degraded.
   [[nodiscard]] PublishedPose finite_or_last_good(const PublishedPose& out);
 
   PredictorParams params_;
-  std::vector<ImuSample> ring_;
-  std::uint32_t head_ = 0;
-  std::uint32_t size_ = 0;
+  nav::ImuRing ring_;  ///< the IMU samples since (and before) the newest estimate
   bool have_estimate_ = false;
   NavState current_;  ///< newest estimate propagated to the newest IMU sample
   Eigen::Vector3d offset_p_ = Eigen::Vector3d::Zero();    ///< published p = current p + offset_p

@@ -20,7 +20,8 @@ struct NavState {
 };
 
 /// Advances `s` from s.time to b.time with midpoint integration of samples a (at s.time) and b.
-/// Rotation on SO(3) with the mean bias-corrected rate; acceleration averaged in the world frame.
+/// Rotation on SO(3) with the mean bias-corrected rate; acceleration averaged in the world frame
+/// (nav::midpoint_step).
 void propagate(NavState& s, const ImuSample& a, const ImuSample& b);
 
 }  // namespace lins::fusion

@@ -1,4 +1,5 @@
-// Fixed-capacity FIFO of IMU samples between scans (allocated once).
+// Fixed-capacity FIFO of IMU samples (allocated once): the estimator's samples between scans and
+// the output predictor's samples since the last estimate.
 #pragma once
 
 #include <cstddef>
@@ -7,7 +8,7 @@
 
 #include "lins/common/imu_types.hpp"
 
-namespace lins::estimator {
+namespace lins::nav {
 
 class ImuRing {
  public:
@@ -45,4 +46,4 @@ class ImuRing {
   std::uint64_t overflows_ = 0;
 };
 
-}  // namespace lins::estimator
+}  // namespace lins::nav

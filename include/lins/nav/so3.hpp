@@ -1,12 +1,13 @@
-// SO(3) helpers for the filter: skew matrix, exponential / logarithm maps (the exp of the paper's
-// boxplus, Eq. (4)) and the right Jacobian used to differentiate through the boxplus.
+// The navigation kernel's SO(3): skew matrix, exponential / logarithm maps (the exp of the paper's
+// boxplus, Eq. (4)) and the right Jacobian used to differentiate through the boxplus. The one
+// implementation for the estimator, the mapping refinement and the output predictor.
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cmath>
 
-namespace lins::estimator {
+namespace lins::nav {
 
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
@@ -66,4 +67,4 @@ using Quat = Eigen::Quaterniond;
   return Mat3::Identity() - (1.0 - std::cos(a)) / a2 * k + (a - std::sin(a)) / (a2 * a) * k * k;
 }
 
-}  // namespace lins::estimator
+}  // namespace lins::nav
