@@ -68,7 +68,7 @@ add_library(lins_nav INTERFACE)
 target_link_libraries(lins_nav INTERFACE lins_common Eigen3::Eigen)
 
 # Layers, in dependency order. Each subdirectory defines its own library target.
-foreach(dir drivers src/core src/io src/estimator src/mapping src/fusion src/pipeline src/app tools)
+foreach(dir drivers src/core src/trajectory src/io src/estimator src/mapping src/fusion src/pipeline src/app tools)
   if(EXISTS "${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
   endif()

@@ -1,6 +1,6 @@
 # linsd: the daemon executable (run / replay / --check-config) and its stage wiring.
 set(lins_app_sources cli.cpp check_config.cpp memory_budget.cpp atomic_file.cpp)
-set(lins_app_libs lins_pipeline lins_core Boost::program_options spdlog::spdlog)
+set(lins_app_libs lins_pipeline lins_core lins_trajectory Boost::program_options spdlog::spdlog)
 set(LINSD_FULL_PIPELINE OFF)
 if(TARGET lins_io AND TARGET lins_estimator AND TARGET lins_mapping AND TARGET lins_fusion
    AND TARGET lins_velodyne AND TARGET lins_robosense AND TARGET lins_xsens)

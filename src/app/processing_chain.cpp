@@ -4,15 +4,16 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "lins/trajectory/pose_covariance.hpp"
+#include "lins/trajectory/tum.hpp"
+
 namespace lins::app {
 
 TumWriter::TumWriter(const std::string& path) : out_(path) {}
 
 void TumWriter::write(TimeNs t, const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
-  char line[256];
-  const int n = std::snprintf(line, sizeof line, "%.9f %.6f %.6f %.6f %.9f %.9f %.9f %.9f\n",
-                              to_seconds(t), p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w());
-  out_.write(line, static_cast<std::size_t>(std::clamp(n, 0, static_cast<int>(sizeof line) - 1)));
+  trajectory::LineBuffer line;
+  out_.write(line.data(), trajectory::format_tum_line(t, p, q, line));
   ++lines_;
 }
 
@@ -20,11 +21,8 @@ PoseCovarianceWriter::PoseCovarianceWriter(const std::string& path) : out_(path)
 
 void PoseCovarianceWriter::write(TimeNs t, PoseStatus status,
                                  const Eigen::Matrix<double, 6, 6>& c) {
-  char line[256];
-  const int n = std::snprintf(line, sizeof line, "%.9f %u %.9g %.9g %.9g %.9g %.9g %.9g\n",
-                              to_seconds(t), static_cast<unsigned>(status), c(0, 0), c(0, 1),
-                              c(0, 2), c(1, 1), c(1, 2), c(2, 2));
-  out_.write(line, static_cast<std::size_t>(std::clamp(n, 0, static_cast<int>(sizeof line) - 1)));
+  trajectory::LineBuffer line;
+  out_.write(line.data(), trajectory::format_covariance_line(t, status, c, line));
 }
 
 EstimationChain::EstimationChain(const Config& config, const LidarGeometry& geometry)

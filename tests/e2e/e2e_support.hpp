@@ -1,4 +1,5 @@
-// Small helpers shared by the end-to-end tests (files and lins-eval's flat JSON).
+// Small helpers shared by the end-to-end tests (files, and numbers of the tools' JSON through
+// the one stats.json reader, lins/trajectory/stats_json.hpp).
 #pragma once
 
 #include <cmath>
@@ -7,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+
+#include "lins/trajectory/stats_json.hpp"
 
 namespace lins::e2e {
 
@@ -17,11 +20,10 @@ inline std::string slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
-/// A number from a flat JSON object ("key": value); NaN when the key is absent.
+/// A number of a JSON document by its flattened key ("end_drift_m", "counters.poses.tracking");
+/// NaN when the key is absent.
 inline double json_number(const std::string& json, const std::string& key) {
-  const auto pos = json.find("\"" + key + "\"");
-  if (pos == std::string::npos) return NAN;
-  return std::strtod(json.c_str() + json.find(':', pos) + 1, nullptr);
+  return trajectory::stat_or(trajectory::parse_flat_json(json), key, NAN);
 }
 
 }  // namespace lins::e2e

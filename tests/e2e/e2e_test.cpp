@@ -3,9 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
-
-#include "tests/e2e/e2e_support.hpp"
-
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -14,6 +11,10 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "lins/trajectory/pose_covariance.hpp"
+#include "lins/trajectory/tum.hpp"
+#include "tests/e2e/e2e_support.hpp"
 
 namespace {
 
@@ -27,23 +28,8 @@ int run(const std::string& cmd) {
 using lins::e2e::json_number;
 using lins::e2e::slurp;
 
-struct TumPose {
-  double t, x, y, z;
-};
-
-std::vector<TumPose> read_tum(const fs::path& p) {
-  std::vector<TumPose> out;
-  std::ifstream in(p);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream ls(line);
-    TumPose q{};
-    ls >> q.t >> q.x >> q.y >> q.z;
-    out.push_back(q);
-  }
-  return out;
-}
+using lins::to_seconds;
+using lins::trajectory::read_tum;
 
 /// The linsd binary's size and modification time: a rebuilt linsd gets fresh replays.
 std::string linsd_stamp() {
@@ -124,17 +110,15 @@ TEST(E2eStream, OnePosePerImuSampleWithoutJumps) {
   EXPECT_EQ(poses.size(), gt.size());
   double max_speed = 0;
   for (std::size_t i = 1; i < gt.size(); ++i) {
-    const double dt = gt[i].t - gt[i - 1].t;
-    max_speed = std::max(max_speed, std::hypot(gt[i].x - gt[i - 1].x, gt[i].y - gt[i - 1].y,
-                                               gt[i].z - gt[i - 1].z) / dt);
+    const double dt = to_seconds(gt[i].time - gt[i - 1].time);
+    max_speed = std::max(max_speed, (gt[i].p - gt[i - 1].p).norm() / dt);
   }
   std::size_t worst = 0;
   double worst_excess = -1;
   for (std::size_t i = 1; i < poses.size(); ++i) {
-    const double dt = poses[i].t - poses[i - 1].t;
+    const double dt = to_seconds(poses[i].time - poses[i - 1].time);
     ASSERT_GT(dt, 0.0) << "time not increasing at pose " << i;
-    const double step = std::hypot(poses[i].x - poses[i - 1].x, poses[i].y - poses[i - 1].y,
-                                   poses[i].z - poses[i - 1].z);
+    const double step = (poses[i].p - poses[i - 1].p).norm();
     // Motion (the fastest true speed) plus the predictor's correction-rate bound (0.5 m/s),
     // plus 1 mm of TUM rounding.
     const double excess = step - (max_speed + 0.5) * dt - 1e-3;
@@ -151,33 +135,27 @@ TEST(E2eStream, OnePosePerImuSampleWithoutJumps) {
 TEST(E2eStream, CovarianceFileFollowsThePosesLineByLine) {
   const Drive d = make_drive("city", 30, 2);
   const auto poses = read_tum(d.run_dir() / "poses.tum");
-  std::ifstream in(d.run_dir() / "poses.cov");
-  ASSERT_TRUE(in) << "no poses.cov";
+  const auto cov = lins::trajectory::read_pose_covariance(d.run_dir() / "poses.cov");
   std::array<std::size_t, 5> per_status{};
   std::size_t n = 0;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream ls(line);
-    double t = 0, xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
-    unsigned status = 99;
-    ASSERT_TRUE(ls >> t >> status >> xx >> xy >> xz >> yy >> yz >> zz) << line;
+  for (const auto& c : cov) {
     ASSERT_LT(n, poses.size());
-    EXPECT_NEAR(t, poses[n].t, 1e-9) << "line " << n;
-    ASSERT_LT(status, per_status.size()) << line;
-    ++per_status[status];
-    if (status != 0) {  // not initializing: a positive semi-definite 3x3 block
-      const Eigen::Matrix3d c = (Eigen::Matrix3d() << xx, xy, xz, xy, yy, yz, xz, yz, zz).finished();
-      EXPECT_GT(c.trace(), 0.0) << line;
-      EXPECT_GE(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(c).eigenvalues().minCoeff(),
-                -1e-12) << line;
+    EXPECT_EQ(c.time, poses[n].time) << "line " << n;
+    ASSERT_LT(c.status, per_status.size()) << "line " << n;
+    ++per_status[c.status];
+    if (c.status != 0) {  // not initializing: a positive semi-definite 3x3 block
+      EXPECT_GT(c.matrix().trace(), 0.0) << "line " << n;
+      EXPECT_GE(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(c.matrix()).eigenvalues().minCoeff(),
+                -1e-12)
+          << "line " << n;
     }
     ++n;
   }
   EXPECT_EQ(n, poses.size());
   const std::string stats = slurp(d.run_dir() / "stats.json");
-  EXPECT_EQ(per_status[0], json_number(stats, "poses.initializing"));
-  EXPECT_EQ(per_status[1], json_number(stats, "poses.tracking"));
-  EXPECT_EQ(per_status[2], json_number(stats, "poses.degraded"));
+  EXPECT_EQ(per_status[0], json_number(stats, "counters.poses.initializing"));
+  EXPECT_EQ(per_status[1], json_number(stats, "counters.poses.tracking"));
+  EXPECT_EQ(per_status[2], json_number(stats, "counters.poses.degraded"));
   EXPECT_GT(per_status[1], n / 2);
 }
 

@@ -4,9 +4,6 @@
 // one pose per IMU sample sent, sequence numbers without gaps, the live trajectory against the
 // deterministic replay of what was sent, and SIGTERM -> exit 0 within 1 s with map.pcd saved.
 #include <gtest/gtest.h>
-
-#include "tests/e2e/e2e_support.hpp"
-#include "tests/support/child_process.hpp"
 #include <netinet/in.h>
 #include <signal.h>
 #include <sys/socket.h>
@@ -26,6 +23,9 @@
 
 #include "drivers/xsens/xbus_writer.hpp"
 #include "drivers/xsens/xsens_device_configurator.hpp"
+#include "lins/trajectory/tum.hpp"
+#include "tests/e2e/e2e_support.hpp"
+#include "tests/support/child_process.hpp"
 #include "tools/lins-sim/mti_emulator.hpp"
 
 namespace {
@@ -70,16 +70,8 @@ struct Pose {
 
 std::vector<Pose> read_tum(const fs::path& p) {
   std::vector<Pose> out;
-  std::ifstream in(p);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream ls(line);
-    long double t = 0;
-    Pose q{};
-    ls >> t >> q.x >> q.y >> q.z;
-    q.t_us = std::llround(t * 1e6L);
-    out.push_back(q);
+  for (const auto& pose : lins::trajectory::scan_tum(p).poses) {
+    out.push_back({(pose.time + 500) / 1000, pose.p.x(), pose.p.y(), pose.p.z()});
   }
   return out;
 }

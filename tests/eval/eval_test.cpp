@@ -8,7 +8,6 @@
 #include "lins/common/angles.hpp"
 #include "tools/lins-eval/alignment.hpp"
 #include "tools/lins-eval/metrics.hpp"
-#include "tools/lins-eval/tum.hpp"
 
 namespace lins::eval {
 namespace {
@@ -184,17 +183,6 @@ TEST(EvalAlignment, RecoversKnownTransforms) {
   dst.clear();
   for (const auto& p : src) dst.push_back(yaw_only * p);
   EXPECT_TRUE(align_yaw_translation(src, dst).isApprox(yaw_only, 1e-9));
-}
-
-TEST(EvalTum, ParsesAndFormatsNanosecondTimesExactly) {
-  TimeNs t = 0;
-  ASSERT_TRUE(parse_seconds_ns("1717229700.123456789", t));
-  EXPECT_EQ(t, 1'717'229'700'123'456'789LL);
-  EXPECT_EQ(format_seconds_ns(t), "1717229700.123456789");
-  ASSERT_TRUE(parse_seconds_ns("12.5", t));
-  EXPECT_EQ(t, 12'500'000'000LL);
-  EXPECT_FALSE(parse_seconds_ns("12.5x", t));
-  EXPECT_FALSE(parse_seconds_ns("", t));
 }
 
 }  // namespace

@@ -24,7 +24,7 @@ if(TARGET lins-sim AND TARGET linsd AND TARGET lins-eval AND TARGET lins-decode)
       silence_test.cpp
       counters_test.cpp
       mapping_switch_test.cpp
-    LIBS lins_io lins_velodyne lins_xsens lins_pipeline util)
+    LIBS lins_io lins_velodyne lins_xsens lins_pipeline lins_trajectory util)
   target_compile_definitions(reliability_test PRIVATE
     LINS_SIM_EXE="$<TARGET_FILE:lins-sim>"
     LINS_EVAL_EXE="$<TARGET_FILE:lins-eval>"

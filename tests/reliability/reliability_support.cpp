@@ -12,6 +12,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "lins/trajectory/stats_json.hpp"
+#include "lins/trajectory/tum.hpp"
+
 namespace lins::reliability {
 namespace {
 
@@ -136,111 +139,21 @@ Replay replay_cached(const Drive& drive, const std::vector<std::string>& sets) {
   return out;
 }
 
-namespace {
-
-/// A minimal JSON walker for stats.json / lins-eval output: numbers of nested objects
-/// flattened to "a.b.c"; arrays and strings are skipped.
-class FlatJson {
- public:
-  explicit FlatJson(const std::string& text) : s_(text) {}
-  std::map<std::string, double> parse() {
-    value("");
-    return out_;
-  }
-
- private:
-  void ws() {
-    while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_])) != 0) ++i_;
-  }
-  std::string string() {
-    std::string v;
-    ++i_;  // opening quote
-    while (i_ < s_.size() && s_[i_] != '"') {
-      if (s_[i_] == '\\') ++i_;
-      if (i_ < s_.size()) v += s_[i_++];
-    }
-    ++i_;
-    return v;
-  }
-  void value(const std::string& key) {
-    ws();
-    if (i_ >= s_.size()) return;
-    const char c = s_[i_];
-    if (c == '{' || c == '[') {
-      ++i_;
-      for (ws(); i_ < s_.size() && s_[i_] != '}' && s_[i_] != ']'; ws()) {
-        std::string k = key;
-        if (c == '{') {
-          k = (key.empty() ? "" : key + ".") + string();
-          ws();
-          ++i_;  // ':'
-        }
-        value(c == '{' ? k : std::string("[]"));
-        ws();
-        if (i_ < s_.size() && s_[i_] == ',') ++i_;
-      }
-      ++i_;
-    } else if (c == '"') {
-      (void)string();
-    } else {
-      const std::size_t b = i_;
-      while (i_ < s_.size() && s_[i_] != ',' && s_[i_] != '}' && s_[i_] != ']' &&
-             std::isspace(static_cast<unsigned char>(s_[i_])) == 0) {
-        ++i_;
-      }
-      if (key != "[]") out_[key] = std::strtod(s_.substr(b, i_ - b).c_str(), nullptr);
-    }
-  }
-
-  const std::string& s_;
-  std::size_t i_ = 0;
-  std::map<std::string, double> out_;
-};
-
-}  // namespace
-
 std::map<std::string, double> read_stats(const fs::path& stats_json) {
-  const std::string text = read_text(stats_json);
-  return FlatJson(text).parse();
+  return trajectory::read_stats_json(stats_json);
 }
 
 double stat(const std::map<std::string, double>& s, const std::string& key) {
-  const auto it = s.find(key);
-  return it == s.end() ? -1.0 : it->second;
+  return trajectory::stat_or(s, key, -1.0);
 }
 
 Tum read_tum(const fs::path& path) {
-  Tum tum;
-  std::ifstream in(path);
-  std::string line;
-  double last = -INFINITY;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream is(line);
-    TumPose p;
-    std::string tok;
-    int n = 0;
-    bool ok = true;
-    bool finite = true;
-    while (is >> tok) {
-      char* end = nullptr;
-      const double v = std::strtod(tok.c_str(), &end);
-      if (end == tok.c_str() || *end != '\0' || n >= 8) ok = false;
-      if (!std::isfinite(v)) finite = false;
-      if (n == 0)
-        p.t = v;
-      else if (n <= 7)
-        p.v[n - 1] = v;
-      ++n;
-    }
-    if (!ok || n != 8) {
-      ++tum.bad_lines;
-      continue;
-    }
-    if (!finite) ++tum.non_finite;
-    if (!(p.t > last)) ++tum.non_monotonic;
-    last = p.t;
-    tum.poses.push_back(p);
+  const trajectory::TumScan scan = trajectory::scan_tum(path);
+  Tum tum{{}, scan.bad_lines, scan.non_finite, scan.non_monotonic};
+  tum.poses.reserve(scan.poses.size());
+  for (const auto& p : scan.poses) {
+    tum.poses.push_back(
+        {to_seconds(p.time), {p.p.x(), p.p.y(), p.p.z(), p.q.x(), p.q.y(), p.q.z(), p.q.w()}});
   }
   return tum;
 }

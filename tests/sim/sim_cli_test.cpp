@@ -15,7 +15,7 @@
 #include "drivers/xsens/mtdata2_decoder.hpp"
 #include "drivers/xsens/xbus_framer.hpp"
 #include "lins/io/pcap_source.hpp"
-#include "tools/lins-eval/tum.hpp"
+#include "lins/trajectory/tum.hpp"
 
 namespace {
 
@@ -145,7 +145,7 @@ TEST(SimCli, SetUpOptionsAreRecordedInMetaAndConfig) {
 TEST(SimCli, StartSpeedStartsTheRecordingMidDrive) {
   const fs::path d = fs::temp_directory_path() / ("lins_sim_moving_" + std::to_string(::getpid()));
   ASSERT_EQ(run("--scene city --seconds 2 --seed 4 --start-speed 5 --out " + d.string()), 0);
-  const auto gt = lins::eval::read_tum(d / "groundtruth.tum");
+  const auto gt = lins::trajectory::read_tum(d / "groundtruth.tum");
   ASSERT_EQ(gt.size(), 800U);
   EXPECT_EQ(gt[0].p.norm(), 0.0);  // anchored at the first pose, as from rest
   const double dt = 1.0 / 400.0;

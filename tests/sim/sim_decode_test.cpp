@@ -16,8 +16,8 @@
 #include "drivers/xsens/xbus_framer.hpp"
 #include "lins/io/pcap_source.hpp"
 #include "lins/io/xlog.hpp"
+#include "lins/trajectory/tum.hpp"
 #include "sim_recording_sink.hpp"
-#include "tools/lins-eval/tum.hpp"
 #include "tools/lins-sim/file_sink.hpp"
 #include "tools/lins-sim/lidar_stream.hpp"
 #include "tools/lins-sim/metadata.hpp"
@@ -238,7 +238,7 @@ TEST(SimFiles, RunReadsBackThroughTheDrivers) {
   }
   EXPECT_EQ(x, 800U);
 
-  const auto gt = eval::read_tum(dir / "groundtruth.tum");
+  const auto gt = trajectory::read_tum(dir / "groundtruth.tum");
   ASSERT_EQ(gt.size(), 800U);
   EXPECT_EQ(gt.front().time, o.start_time);
   EXPECT_EQ(gt.front().p.norm(), 0.0);

@@ -6,9 +6,9 @@
 #include <iostream>
 #include <string>
 
+#include "lins/trajectory/tum.hpp"
 #include "tools/lins-eval/metrics.hpp"
 #include "tools/lins-eval/report.hpp"
-#include "tools/lins-eval/tum.hpp"
 
 namespace po = boost::program_options;
 
@@ -55,8 +55,8 @@ int main(int argc, char** argv) {
     return 1;
   }
   try {
-    const auto gt = lins::eval::read_tum(vm["gt"].as<std::string>());
-    const auto est = lins::eval::read_tum(vm["est"].as<std::string>());
+    const auto gt = lins::trajectory::read_tum(vm["gt"].as<std::string>());
+    const auto est = lins::trajectory::read_tum(vm["est"].as<std::string>());
     if (gt.empty() || est.empty()) {
       std::cerr << "lins-eval: " << (gt.empty() ? "ground truth" : "estimate") << " is empty\n";
       return 2;

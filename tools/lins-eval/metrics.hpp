@@ -6,9 +6,11 @@
 #include <Eigen/Geometry>
 #include <vector>
 
-#include "tools/lins-eval/tum.hpp"
+#include "lins/trajectory/tum.hpp"
 
 namespace lins::eval {
+
+using trajectory::TumPose;
 
 /// One estimated pose with the ground truth interpolated at its time.
 struct PosePair {

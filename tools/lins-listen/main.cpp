@@ -22,6 +22,7 @@
 #include "lins/pipeline/mavlink_odometry.hpp"
 #include "lins/pipeline/pose_message.hpp"
 #include "lins/pipeline/udp_endpoint.hpp"
+#include "lins/trajectory/tum.hpp"
 #include "listen_stats.hpp"
 
 namespace po = boost::program_options;
@@ -200,11 +201,10 @@ class Listener {
     latency_.add(to_seconds(now - p.time));
     const auto& q = p.orientation;
     if (tum_.is_open()) {
-      char line[256];
-      std::snprintf(line, sizeof line, "%.9f %.6f %.6f %.6f %.9f %.9f %.9f %.9f\n",
-                    to_seconds(p.time), p.position[0], p.position[1], p.position[2], q[1], q[2],
-                    q[3], q[0]);
-      tum_ << line;
+      lins::trajectory::LineBuffer line;
+      const std::size_t n = lins::trajectory::format_tum_line(
+          p.time, {p.position[0], p.position[1], p.position[2]}, {q[0], q[1], q[2], q[3]}, line);
+      tum_.write(line.data(), static_cast<std::streamsize>(n));
     }
     if (!opt_.quiet) {
       std::printf("%llu %.6f %-12s %.3f %.3f %.3f  q %.4f %.4f %.4f %.4f\n", ull(seq),

@@ -31,7 +31,7 @@ add_library(lins_sim STATIC
   file_sink.cpp
   mti_emulator.cpp
   live_sink.cpp)
-target_link_libraries(lins_sim PUBLIC lins_options lins_common Eigen3::Eigen)
+target_link_libraries(lins_sim PUBLIC lins_options lins_common lins_trajectory lins_core Eigen3::Eigen)
 # The drivers' own encoders write the packets; the io layer writes pcap and xlog files.
 target_link_libraries(lins_sim PUBLIC lins_velodyne lins_robosense lins_xsens lins_io)
 

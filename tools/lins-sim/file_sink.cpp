@@ -1,8 +1,9 @@
 #include "tools/lins-sim/file_sink.hpp"
 
 #include <Eigen/Geometry>
-#include <cinttypes>
 #include <stdexcept>
+
+#include "lins/trajectory/tum.hpp"
 
 namespace lins::sim {
 namespace {
@@ -43,9 +44,9 @@ void FileSink::on_imu(const ImuFrame& f) {
   }
   const Eigen::Vector3d p = f.truth.p - origin_;
   const Eigen::Quaterniond q(f.truth.R);
-  std::fprintf(gt_, "%" PRId64 ".%09" PRId64 " %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n",
-               f.sample_time / kNsPerSec, f.sample_time % kNsPerSec, p.x(), p.y(), p.z(), q.x(),
-               q.y(), q.z(), q.w());
+  trajectory::LineBuffer line;
+  const std::size_t n = trajectory::format_tum_line(f.sample_time, p, q, line);
+  if (std::fwrite(line.data(), 1, n, gt_) != n) write_failed_ = true;
   if (f.dropped) return;
   if (std::fwrite(f.bytes.data(), 1, f.size, mtb_) != f.size) write_failed_ = true;
   if (!xlog_->write(f.receive_time, ByteSpan(f.bytes.data(), f.size))) write_failed_ = true;

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "lins/common/angles.hpp"
+#include "lins/core/config_loader.hpp"
 #include "tools/lins-sim/json_writer.hpp"
 
 namespace lins::sim {
@@ -160,7 +161,7 @@ void write_extrinsic(JsonWriter& j, const SimOptions& o) {
       .array("rpy_deg", vec(o.config_extrinsic_error_rpy_deg))
       .array("translation_m", vec(o.config_extrinsic_error_m))
       .value("rotation_angle_deg",
-             o.has_config_extrinsic_error() ? error_rotation.angle() * 57.29577951308232 : 0.0)
+             o.has_config_extrinsic_error() ? error_rotation.angle() * kRadToDeg : 0.0)
       .value("translation_norm_m", o.config_extrinsic_error_m.norm())
       .end_object();
   write_pose(j, "configured_lidar_in_imu", configured);
@@ -200,35 +201,45 @@ struct ConfigIo {
   bool configure_device;
 };
 
-std::string config_yaml(const SimOptions& o, const ConfigIo& io) {
+/// `v` at the 10 significant digits lins-sim has always written into config.yaml, so a drive's
+/// replay configuration (and with it the replay) does not depend on how the file is written.
+double config_value(double v) {
+  return std::strtod(fmt(v).c_str(), nullptr);
+}
+
+/// The linsd configuration of the simulated sensors: the loader's defaults for the lidar model,
+/// then the sensors' ports, ranges, rates, noise and the (configured) extrinsic.
+Config sim_config(const SimOptions& o, const ConfigIo& io) {
   const LidarSensorSpec spec = o.lidar_spec();
   const ImuNoiseModel n = o.imu_noise_model();
   const Eigen::Isometry3d ext = o.configured_lidar_in_imu();
   const auto q = quat_xyzw(ext);
   const Eigen::Vector3d t = ext.translation();
-  std::string y = io.header;
-  y += "lidar:\n  model: " + lidar_model_name(spec.model) + "\n";
-  y += "  port: " + std::to_string(io.data_port) + "\n";
-  y += "  aux_port: " + std::to_string(io.aux_port) + "\n";
-  y += "  sensor_address: \"" + io.sensor_address + "\"\n";
-  y += "  min_range: " + fmt(spec.min_range_m) + "\n";
-  y += "  max_range: " + fmt(spec.max_range_m + 30.0) + "\n";
+  Config c = default_config({"lidar.model=" + lidar_model_name(spec.model)});
+  c.lidar.port = io.data_port;
+  c.lidar.aux_port = io.aux_port;
+  c.lidar.sensor_address = io.sensor_address;
+  c.lidar.min_range = config_value(spec.min_range_m);
+  c.lidar.max_range = config_value(spec.max_range_m + 30.0);
   if (spec.model == LidarModel::kRs16) {
-    y += "  rs16_distance_resolution: " + fmt(spec.distance_unit_m) + "\n";
+    c.lidar.rs16_distance_resolution = config_value(spec.distance_unit_m);
   }
-  y += "imu:\n  device: \"" + io.imu_device + "\"\n";
-  y += "  baud: " + std::to_string(o.imu_baud()) + "\n";
-  y += "  rate_hz: " + fmt(o.imu_rate_hz) + "\n";
-  y += std::string("  configure_device: ") + (io.configure_device ? "true" : "false") + "\n";
-  y += "  noise:\n";
-  y += "    accel_density: " + fmt(n.accel_density) + "\n";
-  y += "    gyro_density: " + fmt(n.gyro_density) + "\n";
-  y += "    accel_bias_walk: " + fmt(n.accel_bias_walk) + "\n";
-  y += "    gyro_bias_walk: " + fmt(n.gyro_bias_walk) + "\n";
-  y += "extrinsic:\n  lidar_in_imu:\n";
-  y += "    translation: [" + fmt(t.x()) + ", " + fmt(t.y()) + ", " + fmt(t.z()) + "]\n";
-  y += "    quaternion: [" + fmt(q[0]) + ", " + fmt(q[1]) + ", " + fmt(q[2]) + ", " + fmt(q[3]) +
-       "]\n";
+  c.imu.device = io.imu_device;
+  c.imu.baud = o.imu_baud();
+  c.imu.rate_hz = config_value(o.imu_rate_hz);
+  c.imu.configure_device = io.configure_device;
+  c.imu.noise = {config_value(n.accel_density), config_value(n.gyro_density),
+                 config_value(n.accel_bias_walk), config_value(n.gyro_bias_walk)};
+  c.extrinsic.translation = {config_value(t.x()), config_value(t.y()), config_value(t.z())};
+  c.extrinsic.quaternion = {config_value(q[0]), config_value(q[1]), config_value(q[2]),
+                            config_value(q[3])};
+  return c;
+}
+
+std::string config_yaml(const SimOptions& o, const ConfigIo& io) {
+  std::string y = io.header;
+  y += dump_config(sim_config(o, io));
+  if (y.back() != '\n') y += '\n';
   return y;
 }
 

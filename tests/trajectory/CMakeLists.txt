@@ -1,0 +1,1 @@
+lins_add_gtest(trajectory_test SOURCES trajectory_test.cpp LIBS lins_trajectory)
