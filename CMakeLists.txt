@@ -69,9 +69,7 @@ target_link_libraries(lins_nav INTERFACE lins_common Eigen3::Eigen)
 
 # Layers, in dependency order. Each subdirectory defines its own library target.
 foreach(dir drivers src/core src/trajectory src/io src/estimator src/mapping src/fusion src/pipeline src/app tools)
-  if(EXISTS "${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt")
-    add_subdirectory(${dir})
-  endif()
+  add_subdirectory(${dir})
 endforeach()
 
 if(LINS_BUILD_TESTS OR LINS_BUILD_BENCHMARKS OR LINS_BUILD_FUZZERS)
@@ -79,9 +77,7 @@ if(LINS_BUILD_TESTS OR LINS_BUILD_BENCHMARKS OR LINS_BUILD_FUZZERS)
   add_subdirectory(tests)
 endif()
 
-if(EXISTS "${PROJECT_SOURCE_DIR}/systemd/CMakeLists.txt")
-  add_subdirectory(systemd)
-endif()
+add_subdirectory(systemd)
 
 # Precompiled headers (GCC only): the standard-library, Eigen and gtest headers that almost every
 # file includes are parsed once per build instead of once per file (src/precompiled/). Every
@@ -127,7 +123,7 @@ if(LINS_PCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
       continue()
     endif()
     get_target_property(libs ${t} LINK_LIBRARIES)
-    if(TARGET lins_pch_tests AND "GTest::gtest" IN_LIST libs)
+    if(LINS_BUILD_TESTS AND "GTest::gtest" IN_LIST libs)
       target_precompile_headers(${t} REUSE_FROM lins_pch_tests)
     else()
       target_precompile_headers(${t} REUSE_FROM lins_pch)

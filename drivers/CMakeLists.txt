@@ -1,13 +1,7 @@
 # Sensor drivers: framers and pure decode functions, no I/O (one library per sensor family).
-foreach(family velodyne robosense xsens)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${family}/CMakeLists.txt")
-    add_subdirectory(${family})
-  endif()
-endforeach()
+add_subdirectory(velodyne)
+add_subdirectory(robosense)
+add_subdirectory(xsens)
 
 add_library(lins_drivers INTERFACE)
-foreach(lib lins_velodyne lins_robosense lins_xsens)
-  if(TARGET ${lib})
-    target_link_libraries(lins_drivers INTERFACE ${lib})
-  endif()
-endforeach()
+target_link_libraries(lins_drivers INTERFACE lins_velodyne lins_robosense lins_xsens)

@@ -53,13 +53,10 @@ find_package(benchmark REQUIRED)
 
 # LINS_TEST_MODULES (optional, ;-list of tests/ subfolders) restricts which suites are configured.
 set(LINS_TEST_MODULES "" CACHE STRING "Only these tests/ subfolders (empty = all)")
-file(GLOB module_dirs LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/*")
-foreach(dir ${module_dirs})
-  get_filename_component(module ${dir} NAME)
+foreach(module core velodyne robosense xsens io trajectory estimator mapping fusion pipeline eval
+               sim e2e reliability accuracy)
   if(LINS_TEST_MODULES AND NOT module IN_LIST LINS_TEST_MODULES)
     continue()
   endif()
-  if(IS_DIRECTORY ${dir} AND EXISTS "${dir}/CMakeLists.txt")
-    add_subdirectory(${dir})
-  endif()
+  add_subdirectory(${module})
 endforeach()

@@ -1,7 +1,4 @@
-# Command-line tools: one subdirectory per tool (lins-decode, lins-record, lins-sim, lins-eval, lins-listen).
-file(GLOB tool_dirs LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/*")
-foreach(dir ${tool_dirs})
-  if(IS_DIRECTORY ${dir} AND EXISTS "${dir}/CMakeLists.txt")
-    add_subdirectory(${dir})
-  endif()
+# Command-line tools: one subdirectory per tool.
+foreach(tool lins-decode lins-record lins-sim lins-eval lins-listen)
+  add_subdirectory(${tool})
 endforeach()

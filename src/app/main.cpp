@@ -7,10 +7,8 @@
 
 #include "check_config.hpp"
 #include "cli.hpp"
-#if LINSD_FULL_PIPELINE
 #include "live_runner.hpp"
 #include "replay_driver.hpp"
-#endif
 
 int main(int argc, char** argv) {
   using namespace lins::app;
@@ -41,13 +39,7 @@ int main(int argc, char** argv) {
   try {
     const lins::Config config = load_checked_config(o.config, o.set_overrides);
     o.realtime = lins::pipeline::merge_realtime(config.realtime, o.realtime);
-#if LINSD_FULL_PIPELINE
     return o.command == Command::kRun ? run_live(o, config) : run_replay(o, config);
-#else
-    (void)config;
-    spdlog::error("linsd: this build has no sensor pipeline (drivers / io / estimator missing)");
-    return 1;
-#endif
   } catch (const std::exception& e) {
     spdlog::error("linsd: {}", e.what());
     return 1;

@@ -3,7 +3,7 @@
 # tools/bench-accuracy.sh, each figure against its bound in tools/bench-accuracy/ci-bounds.txt
 # (derived from the measured distribution; see docs/accuracy.md). The full bench (dev and check
 # sets, 66 drives x 60 s) is a benchmark: bash tools/bench-accuracy.sh.
-if(LINS_BUILD_TESTS AND TARGET lins-sim AND TARGET linsd AND TARGET lins-eval)
+if(LINS_BUILD_TESTS)
   find_package(Python3 COMPONENTS Interpreter REQUIRED)
   add_test(NAME accuracy.ci_subset
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/bench_accuracy.py --set ci

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -171,17 +173,44 @@ TEST(E2eLoop, LoopClosureBringsTheEndPointErrorUnderHalfAMetre) {
   EXPECT_LT(err, 0.5);
 }
 
-// Change indication (STYLE.md practice 6): a fixed short replay's trajectory is committed; any
-// numeric change of the chain shows here and in review. Regenerate after an intended change with
-//   cp build/tests/e2e/work/city_8s_seed7/run/odometry.tum tests/e2e/change_indication/city_8s_seed7_odometry.tum
-TEST(E2eChangeIndication, FixedReplayMatchesTheCommittedTrajectory) {
+/// The published position covariance's diagonal at the scan rate (every 40th line of poses.cov:
+/// 400 Hz IMU -> 10 Hz): "time status cxx cyy czz" (m^2, %.9g as in poses.cov).
+std::string covariance_diagonal(const fs::path& poses_cov) {
+  std::string out;
+  const auto lines = lins::trajectory::read_pose_covariance(poses_cov);
+  for (std::size_t i = 0; i < lines.size(); i += 40) {
+    const auto& c = lines[i];
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "%s %u %.9g %.9g %.9g\n",
+                  lins::trajectory::format_seconds_ns(c.time).c_str(), c.status, c.upper[0],
+                  c.upper[3], c.upper[5]);
+    out += buf;
+  }
+  return out;
+}
+
+// Change indication (STYLE.md practice 6): a fixed short replay's trajectory and its covariance
+// diagonal are committed (the trajectory alone hides a covariance change); any numeric change of
+// the chain shows here and in review. Regenerate after an intended change with
+//   d=build/tests/e2e/work/city_8s_seed7; c=tests/e2e/change_indication
+//   cp $d/run_*/odometry.tum $c/city_8s_seed7_odometry.tum
+//   cp $d/run_*/covariance_diagonal.txt $c/city_8s_seed7_covariance_diagonal.txt
+TEST(E2eChangeIndication, FixedReplayMatchesTheCommittedTrajectoryAndCovariance) {
   const Drive d = make_drive("city", 8, 7);
-  const fs::path committed = fs::path(LINS_E2E_SOURCE) / "change_indication" / "city_8s_seed7_odometry.tum";
+  const fs::path dir = fs::path(LINS_E2E_SOURCE) / "change_indication";
+  const fs::path committed = dir / "city_8s_seed7_odometry.tum";
   ASSERT_TRUE(fs::exists(committed)) << committed;
   const std::string now = slurp(d.run_dir() / "odometry.tum");
   ASSERT_FALSE(now.empty());
   EXPECT_EQ(now, slurp(committed)) << "the pure-odometry trajectory changed; if intended, "
                                       "regenerate the committed file (see the comment above)";
+  const fs::path committed_cov = dir / "city_8s_seed7_covariance_diagonal.txt";
+  ASSERT_TRUE(fs::exists(committed_cov)) << committed_cov;
+  const std::string cov_now = covariance_diagonal(d.run_dir() / "poses.cov");
+  std::ofstream(d.run_dir() / "covariance_diagonal.txt") << cov_now;
+  ASSERT_GT(std::count(cov_now.begin(), cov_now.end(), '\n'), 70);
+  EXPECT_EQ(cov_now, slurp(committed_cov)) << "the published covariance changed; if intended, "
+                                              "regenerate the committed file (see above)";
 }
 
 }  // namespace

@@ -11,8 +11,6 @@ lins_add_benchmark(estimator_bench
   SOURCES estimator_bench.cpp
   LIBS lins_estimator lins_estimator_test_support)
 
-# Drift on the project simulator's scenes (in-process), when the simulator library exists.
-if(TARGET lins_sim)
-  add_executable(estimator_sim_drift sim_drift.cpp)
-  target_link_libraries(estimator_sim_drift PRIVATE lins_estimator lins_estimator_test_support lins_sim)
-endif()
+# Drift on the project simulator's scenes (in-process).
+add_executable(estimator_sim_drift sim_drift.cpp)
+target_link_libraries(estimator_sim_drift PRIVATE lins_estimator lins_estimator_test_support lins_sim)

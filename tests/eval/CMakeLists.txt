@@ -1,5 +1,3 @@
 lins_add_gtest(eval_test SOURCES eval_test.cpp eval_cli_test.cpp LIBS lins_eval)
-if(TARGET eval_test)
-  target_compile_definitions(eval_test PRIVATE LINS_EVAL_EXE="$<TARGET_FILE:lins-eval>")
-  add_dependencies(eval_test lins-eval)
-endif()
+target_compile_definitions(eval_test PRIVATE LINS_EVAL_EXE="$<TARGET_FILE:lins-eval>")
+add_dependencies(eval_test lins-eval)

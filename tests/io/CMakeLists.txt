@@ -14,10 +14,8 @@ if(LINS_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     LIBS lins_common PkgConfig::PCAP spdlog::spdlog)
 endif()
 
-# End-to-end checks of the tools (only when both were built).
-if(TARGET lins-decode AND TARGET lins-record)
-  lins_add_gtest(io_tools_test SOURCES tools_test.cpp LIBS lins_io lins_velodyne lins_robosense lins_xsens)
-  target_compile_definitions(io_tools_test PRIVATE
-    LINS_DECODE_BIN="$<TARGET_FILE:lins-decode>" LINS_RECORD_BIN="$<TARGET_FILE:lins-record>")
-  add_dependencies(io_tools_test lins-decode lins-record)
-endif()
+# End-to-end checks of the tools.
+lins_add_gtest(io_tools_test SOURCES tools_test.cpp LIBS lins_io lins_velodyne lins_robosense lins_xsens)
+target_compile_definitions(io_tools_test PRIVATE
+  LINS_DECODE_BIN="$<TARGET_FILE:lins-decode>" LINS_RECORD_BIN="$<TARGET_FILE:lins-record>")
+add_dependencies(io_tools_test lins-decode lins-record)

@@ -11,39 +11,26 @@ set(pipeline_test_sources
   publisher_test.cpp
   sd_notify_test.cpp
   latency_histogram_test.cpp
+  linsd_cli_test.cpp
 )
-if(TARGET linsd)
-  list(APPEND pipeline_test_sources linsd_cli_test.cpp)
-endif()
 if(LINS_BUILD_TESTS)
   lins_add_gtest(pipeline_test SOURCES ${pipeline_test_sources} LIBS lins_pipeline)
   target_compile_definitions(pipeline_test PRIVATE
     LINS_NODE_MODULES="${LINS_NODE_MODULES}"
     LINS_MAVLINK_DECODER="${CMAKE_CURRENT_SOURCE_DIR}/mavlink_decode.cjs"
     LINS_PIPELINE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  if(TARGET linsd)
-    target_compile_definitions(pipeline_test PRIVATE LINSD_EXE="$<TARGET_FILE:linsd>")
-    add_dependencies(pipeline_test linsd)
-  endif()
+  target_compile_definitions(pipeline_test PRIVATE LINSD_EXE="$<TARGET_FILE:linsd>")
+  add_dependencies(pipeline_test linsd)
 endif()
 
-if(TARGET lins_app AND TARGET lins_fusion)
-  lins_add_benchmark(pipeline_bench SOURCES pipeline_bench.cpp LIBS lins_pipeline lins_app)
-  if(TARGET pipeline_bench)
-    target_compile_definitions(pipeline_bench PRIVATE LINS_BENCH_OUTPUT_STAGE=1)
-  endif()
-else()
-  lins_add_benchmark(pipeline_bench SOURCES pipeline_bench.cpp LIBS lins_pipeline)
-endif()
+lins_add_benchmark(pipeline_bench SOURCES pipeline_bench.cpp LIBS lins_pipeline lins_app)
 
 # The whole daemon's threaded pipeline in-process with a counting operator new (issue 6).
-if(TARGET lins_app AND TARGET lins-sim AND TARGET lins_estimator AND TARGET lins_io)
-  lins_add_gtest(daemon_alloc_test SOURCES daemon_alloc_test.cpp LIBS lins_app lins_alloc_counter)
-  lins_add_gtest(estimate_fuser_test SOURCES estimate_fuser_test.cpp LIBS lins_app)
-  target_compile_definitions(daemon_alloc_test PRIVATE
-    LINS_SIM_EXE="$<TARGET_FILE:lins-sim>"
-    LINS_DAEMON_TEST_WORK="${CMAKE_CURRENT_BINARY_DIR}/daemon_work")
-  add_dependencies(daemon_alloc_test lins-sim)
-endif()
+lins_add_gtest(daemon_alloc_test SOURCES daemon_alloc_test.cpp LIBS lins_app lins_alloc_counter)
+lins_add_gtest(estimate_fuser_test SOURCES estimate_fuser_test.cpp LIBS lins_app)
+target_compile_definitions(daemon_alloc_test PRIVATE
+  LINS_SIM_EXE="$<TARGET_FILE:lins-sim>"
+  LINS_DAEMON_TEST_WORK="${CMAKE_CURRENT_BINARY_DIR}/daemon_work")
+add_dependencies(daemon_alloc_test lins-sim)
 
 lins_add_fuzzer(fuzz_pose_protocol SOURCES fuzz_pose_protocol.cpp LIBS lins_pipeline)

@@ -74,7 +74,6 @@ BENCHMARK(BM_RingTwoThreads)
 }  // namespace
 }  // namespace lins::pipeline
 
-#if LINS_BENCH_OUTPUT_STAGE
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
@@ -145,6 +144,5 @@ BENCHMARK(BM_OutputStageImuToDatagram)->Arg(0)->Arg(1)->Iterations(200'000);
 
 }  // namespace
 }  // namespace lins::app
-#endif
 
 BENCHMARK_MAIN();

@@ -1,6 +1,5 @@
 # reliability_test: end-to-end fault-injection tests (issue #7). They drive the built tools
 # (lins-sim -> linsd replay -> lins-eval / lins-decode) and assert measured outcomes.
-if(TARGET lins-sim AND TARGET linsd AND TARGET lins-eval AND TARGET lins-decode)
   lins_add_gtest(reliability_test
     SOURCES
       reliability_support.cpp
@@ -32,6 +31,3 @@ if(TARGET lins-sim AND TARGET linsd AND TARGET lins-eval AND TARGET lins-decode)
     LINS_DECODE_EXE="$<TARGET_FILE:lins-decode>"
     LINS_RELIABILITY_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/work")
   add_dependencies(reliability_test lins-sim linsd lins-eval lins-decode)
-else()
-  message(STATUS "reliability_test: needs lins-sim, linsd, lins-eval and lins-decode; not built")
-endif()

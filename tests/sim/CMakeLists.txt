@@ -4,8 +4,6 @@ lins_add_gtest(sim_test
           sim_recording_sink.cpp sim_scene_class_test.cpp sim_class_motion_test.cpp
           sim_scene_probe.cpp
   LIBS lins_sim lins_eval lins_core)
-if(TARGET sim_test)
-  target_compile_definitions(sim_test PRIVATE LINS_SIM_EXE="$<TARGET_FILE:lins-sim>")
-  add_dependencies(sim_test lins-sim)
-endif()
+target_compile_definitions(sim_test PRIVATE LINS_SIM_EXE="$<TARGET_FILE:lins-sim>")
+add_dependencies(sim_test lins-sim)
 lins_add_benchmark(sim_bench SOURCES sim_bench.cpp LIBS lins_sim)

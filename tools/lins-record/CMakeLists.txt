@@ -1,8 +1,4 @@
 # lins-record: live lidar UDP to pcap and IMU serial to .xlog.
-if(TARGET lins_core)
-  add_executable(lins-record main.cpp recorder.cpp)
-  target_link_libraries(lins-record PRIVATE lins_io lins_core Boost::program_options Threads::Threads)
-  install(TARGETS lins-record RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-else()
-  message(STATUS "lins-record: lins_core is missing; not built")
-endif()
+add_executable(lins-record main.cpp recorder.cpp)
+target_link_libraries(lins-record PRIVATE lins_io lins_core Boost::program_options Threads::Threads)
+install(TARGETS lins-record RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
