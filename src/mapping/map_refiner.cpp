@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "lins/common/angles.hpp"
 #include "lins/mapping/pcd_writer.hpp"
 
 namespace lins::mapping {
@@ -137,7 +138,7 @@ MapRefinerParams params_from_config(const MappingConfig& c) {
   p.loop.enabled = c.loop_closure;
   p.local_radius = static_cast<float>(c.local_radius);
   p.keyframe_distance = c.keyframe_distance;
-  p.keyframe_angle = c.keyframe_angle_deg * 3.14159265358979323846 / 180.0;
+  p.keyframe_angle = c.keyframe_angle_deg * kDegToRad;
   return p;
 }
 

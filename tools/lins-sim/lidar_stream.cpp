@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "lins/common/angles.hpp"
+
 namespace lins::sim {
 
 LidarStream::LidarStream(LidarScanner& scanner, const Trajectory& trajectory, TimeNs start,
@@ -117,9 +119,8 @@ void LidarStream::emit_aux(Datagram& out) {
     constexpr double kMetresPerDeg = 111'320.0;
     const GeoOrigin& geo = options_.geo;
     const double lat = geo.lat_deg + s.p.y() / kMetresPerDeg;
-    const double lon =
-        geo.lon_deg + s.p.x() / (kMetresPerDeg * std::cos(geo.lat_deg * std::numbers::pi / 180));
-    double course = 90.0 - std::atan2(s.v.y(), s.v.x()) * 180.0 / std::numbers::pi;
+    const double lon = geo.lon_deg + s.p.x() / (kMetresPerDeg * std::cos(geo.lat_deg * kDegToRad));
+    double course = 90.0 - std::atan2(s.v.y(), s.v.x()) * kRadToDeg;
     course = std::fmod(course + 360.0, 360.0);
     const auto bytes =
         build_position_packet(stamp, next_aux_second_, lat, lon, s.v.head<2>().norm(), course);

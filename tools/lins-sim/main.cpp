@@ -9,14 +9,15 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <iostream>
 #include <memory>
 #include <numbers>
-#include <string_view>
-#include <iostream>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "lins/common/angles.hpp"
 #include "tools/lins-sim/file_sink.hpp"
 #include "tools/lins-sim/live_sink.hpp"
 #include "tools/lins-sim/metadata.hpp"
@@ -93,7 +94,7 @@ void parse_imu_errors(const po::variables_map& vm, SimOptions& o) {
   }
   if (vm.count("imu-misalignment-deg") != 0U) {
     o.imu_misalignment_max_rad =
-        bounded(vm, "imu-misalignment-deg", 0.0, 2.0, "[0, 2] deg") * std::numbers::pi / 180.0;
+        bounded(vm, "imu-misalignment-deg", 0.0, 2.0, "[0, 2] deg") * lins::kDegToRad;
   }
 }
 
