@@ -62,11 +62,14 @@ target_include_directories(lins_options INTERFACE
 add_library(lins_common INTERFACE)
 target_link_libraries(lins_common INTERFACE lins_options)
 
+# The navigation kernel (include/lins/nav): SO(3), the midpoint strapdown step and the IMU ring,
+# header-only, below the estimator, mapping and fusion layers that all use it.
+add_library(lins_nav INTERFACE)
+target_link_libraries(lins_nav INTERFACE lins_common Eigen3::Eigen)
+
 # Layers, in dependency order. Each subdirectory defines its own library target.
-foreach(dir drivers src/core src/io src/frontend src/estimator src/mapping src/fusion src/pipeline src/app tools)
-  if(EXISTS "${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt")
-    add_subdirectory(${dir})
-  endif()
+foreach(dir drivers src/core src/trajectory src/io src/frontend src/estimator src/mapping src/fusion src/pipeline src/app tools)
+  add_subdirectory(${dir})
 endforeach()
 
 if(LINS_BUILD_TESTS OR LINS_BUILD_BENCHMARKS OR LINS_BUILD_FUZZERS)
@@ -74,9 +77,7 @@ if(LINS_BUILD_TESTS OR LINS_BUILD_BENCHMARKS OR LINS_BUILD_FUZZERS)
   add_subdirectory(tests)
 endif()
 
-if(EXISTS "${PROJECT_SOURCE_DIR}/systemd/CMakeLists.txt")
-  add_subdirectory(systemd)
-endif()
+add_subdirectory(systemd)
 
 # Precompiled headers (GCC only): the standard-library, Eigen and gtest headers that almost every
 # file includes are parsed once per build instead of once per file (src/precompiled/). Every
@@ -122,7 +123,7 @@ if(LINS_PCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
       continue()
     endif()
     get_target_property(libs ${t} LINK_LIBRARIES)
-    if(TARGET lins_pch_tests AND "GTest::gtest" IN_LIST libs)
+    if(LINS_BUILD_TESTS AND "GTest::gtest" IN_LIST libs)
       target_precompile_headers(${t} REUSE_FROM lins_pch_tests)
     else()
       target_precompile_headers(${t} REUSE_FROM lins_pch)

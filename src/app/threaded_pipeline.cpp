@@ -7,6 +7,7 @@
 #include <optional>
 #include <thread>
 
+#include "lins/common/steady_clock.hpp"
 #include "lins/frontend/imu_front_end.hpp"
 #include "lins/frontend/lidar_front_end.hpp"
 #include "sensor_watch.hpp"
@@ -18,12 +19,6 @@ using namespace std::chrono_literals;
 using pipeline::OverflowPolicy;
 using pipeline::PushResult;
 using pipeline::SpscRing;
-
-std::int64_t steady_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
 
 /// Replay pacing: data time t is due at wall start + (t - t0) / speed.
 class Pacer {

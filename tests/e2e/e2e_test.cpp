@@ -3,17 +3,20 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
-
-#include "tests/e2e/e2e_support.hpp"
-
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "lins/trajectory/pose_covariance.hpp"
+#include "lins/trajectory/tum.hpp"
+#include "tests/e2e/e2e_support.hpp"
 
 namespace {
 
@@ -27,23 +30,8 @@ int run(const std::string& cmd) {
 using lins::e2e::json_number;
 using lins::e2e::slurp;
 
-struct TumPose {
-  double t, x, y, z;
-};
-
-std::vector<TumPose> read_tum(const fs::path& p) {
-  std::vector<TumPose> out;
-  std::ifstream in(p);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream ls(line);
-    TumPose q{};
-    ls >> q.t >> q.x >> q.y >> q.z;
-    out.push_back(q);
-  }
-  return out;
-}
+using lins::to_seconds;
+using lins::trajectory::read_tum;
 
 /// The linsd binary's size and modification time: a rebuilt linsd gets fresh replays.
 std::string linsd_stamp() {
@@ -124,17 +112,15 @@ TEST(E2eStream, OnePosePerImuSampleWithoutJumps) {
   EXPECT_EQ(poses.size(), gt.size());
   double max_speed = 0;
   for (std::size_t i = 1; i < gt.size(); ++i) {
-    const double dt = gt[i].t - gt[i - 1].t;
-    max_speed = std::max(max_speed, std::hypot(gt[i].x - gt[i - 1].x, gt[i].y - gt[i - 1].y,
-                                               gt[i].z - gt[i - 1].z) / dt);
+    const double dt = to_seconds(gt[i].time - gt[i - 1].time);
+    max_speed = std::max(max_speed, (gt[i].p - gt[i - 1].p).norm() / dt);
   }
   std::size_t worst = 0;
   double worst_excess = -1;
   for (std::size_t i = 1; i < poses.size(); ++i) {
-    const double dt = poses[i].t - poses[i - 1].t;
+    const double dt = to_seconds(poses[i].time - poses[i - 1].time);
     ASSERT_GT(dt, 0.0) << "time not increasing at pose " << i;
-    const double step = std::hypot(poses[i].x - poses[i - 1].x, poses[i].y - poses[i - 1].y,
-                                   poses[i].z - poses[i - 1].z);
+    const double step = (poses[i].p - poses[i - 1].p).norm();
     // Motion (the fastest true speed) plus the predictor's correction-rate bound (0.5 m/s),
     // plus 1 mm of TUM rounding.
     const double excess = step - (max_speed + 0.5) * dt - 1e-3;
@@ -151,33 +137,27 @@ TEST(E2eStream, OnePosePerImuSampleWithoutJumps) {
 TEST(E2eStream, CovarianceFileFollowsThePosesLineByLine) {
   const Drive d = make_drive("city", 30, 2);
   const auto poses = read_tum(d.run_dir() / "poses.tum");
-  std::ifstream in(d.run_dir() / "poses.cov");
-  ASSERT_TRUE(in) << "no poses.cov";
+  const auto cov = lins::trajectory::read_pose_covariance(d.run_dir() / "poses.cov");
   std::array<std::size_t, 5> per_status{};
   std::size_t n = 0;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream ls(line);
-    double t = 0, xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
-    unsigned status = 99;
-    ASSERT_TRUE(ls >> t >> status >> xx >> xy >> xz >> yy >> yz >> zz) << line;
+  for (const auto& c : cov) {
     ASSERT_LT(n, poses.size());
-    EXPECT_NEAR(t, poses[n].t, 1e-9) << "line " << n;
-    ASSERT_LT(status, per_status.size()) << line;
-    ++per_status[status];
-    if (status != 0) {  // not initializing: a positive semi-definite 3x3 block
-      const Eigen::Matrix3d c = (Eigen::Matrix3d() << xx, xy, xz, xy, yy, yz, xz, yz, zz).finished();
-      EXPECT_GT(c.trace(), 0.0) << line;
-      EXPECT_GE(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(c).eigenvalues().minCoeff(),
-                -1e-12) << line;
+    EXPECT_EQ(c.time, poses[n].time) << "line " << n;
+    ASSERT_LT(c.status, per_status.size()) << "line " << n;
+    ++per_status[c.status];
+    if (c.status != 0) {  // not initializing: a positive semi-definite 3x3 block
+      EXPECT_GT(c.matrix().trace(), 0.0) << "line " << n;
+      EXPECT_GE(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(c.matrix()).eigenvalues().minCoeff(),
+                -1e-12)
+          << "line " << n;
     }
     ++n;
   }
   EXPECT_EQ(n, poses.size());
   const std::string stats = slurp(d.run_dir() / "stats.json");
-  EXPECT_EQ(per_status[0], json_number(stats, "poses.initializing"));
-  EXPECT_EQ(per_status[1], json_number(stats, "poses.tracking"));
-  EXPECT_EQ(per_status[2], json_number(stats, "poses.degraded"));
+  EXPECT_EQ(per_status[0], json_number(stats, "counters.poses.initializing"));
+  EXPECT_EQ(per_status[1], json_number(stats, "counters.poses.tracking"));
+  EXPECT_EQ(per_status[2], json_number(stats, "counters.poses.degraded"));
   EXPECT_GT(per_status[1], n / 2);
 }
 
@@ -193,17 +173,44 @@ TEST(E2eLoop, LoopClosureBringsTheEndPointErrorUnderHalfAMetre) {
   EXPECT_LT(err, 0.5);
 }
 
-// Change indication (STYLE.md practice 6): a fixed short replay's trajectory is committed; any
-// numeric change of the chain shows here and in review. Regenerate after an intended change with
-//   cp build/tests/e2e/work/city_8s_seed7/run/odometry.tum tests/e2e/change_indication/city_8s_seed7_odometry.tum
-TEST(E2eChangeIndication, FixedReplayMatchesTheCommittedTrajectory) {
+/// The published position covariance's diagonal at the scan rate (every 40th line of poses.cov:
+/// 400 Hz IMU -> 10 Hz): "time status cxx cyy czz" (m^2, %.9g as in poses.cov).
+std::string covariance_diagonal(const fs::path& poses_cov) {
+  std::string out;
+  const auto lines = lins::trajectory::read_pose_covariance(poses_cov);
+  for (std::size_t i = 0; i < lines.size(); i += 40) {
+    const auto& c = lines[i];
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "%s %u %.9g %.9g %.9g\n",
+                  lins::trajectory::format_seconds_ns(c.time).c_str(), c.status, c.upper[0],
+                  c.upper[3], c.upper[5]);
+    out += buf;
+  }
+  return out;
+}
+
+// Change indication (STYLE.md practice 6): a fixed short replay's trajectory and its covariance
+// diagonal are committed (the trajectory alone hides a covariance change); any numeric change of
+// the chain shows here and in review. Regenerate after an intended change with
+//   d=build/tests/e2e/work/city_8s_seed7; c=tests/e2e/change_indication
+//   cp $d/run_*/odometry.tum $c/city_8s_seed7_odometry.tum
+//   cp $d/run_*/covariance_diagonal.txt $c/city_8s_seed7_covariance_diagonal.txt
+TEST(E2eChangeIndication, FixedReplayMatchesTheCommittedTrajectoryAndCovariance) {
   const Drive d = make_drive("city", 8, 7);
-  const fs::path committed = fs::path(LINS_E2E_SOURCE) / "change_indication" / "city_8s_seed7_odometry.tum";
+  const fs::path dir = fs::path(LINS_E2E_SOURCE) / "change_indication";
+  const fs::path committed = dir / "city_8s_seed7_odometry.tum";
   ASSERT_TRUE(fs::exists(committed)) << committed;
   const std::string now = slurp(d.run_dir() / "odometry.tum");
   ASSERT_FALSE(now.empty());
   EXPECT_EQ(now, slurp(committed)) << "the pure-odometry trajectory changed; if intended, "
                                       "regenerate the committed file (see the comment above)";
+  const fs::path committed_cov = dir / "city_8s_seed7_covariance_diagonal.txt";
+  ASSERT_TRUE(fs::exists(committed_cov)) << committed_cov;
+  const std::string cov_now = covariance_diagonal(d.run_dir() / "poses.cov");
+  std::ofstream(d.run_dir() / "covariance_diagonal.txt") << cov_now;
+  ASSERT_GT(std::count(cov_now.begin(), cov_now.end(), '\n'), 70);
+  EXPECT_EQ(cov_now, slurp(committed_cov)) << "the published covariance changed; if intended, "
+                                              "regenerate the committed file (see above)";
 }
 
 }  // namespace

@@ -5,14 +5,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "lins/common/angles.hpp"
 #include "tools/lins-eval/alignment.hpp"
 #include "tools/lins-eval/metrics.hpp"
-#include "tools/lins-eval/tum.hpp"
 
 namespace lins::eval {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 // A 2 minute drive at 5 m/s: straight, a curve, climbing slightly, 10 Hz.
 std::vector<TumPose> make_gt() {
@@ -93,7 +91,7 @@ TEST(EvalMetrics, RigidRotationAndOffsetVanishAfterAnchoringAndAlignment) {
   const auto gt = make_gt();
   auto est = gt;
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = (Eigen::AngleAxisd(35.0 * kDeg, Eigen::Vector3d::UnitZ())).toRotationMatrix();
+  t.linear() = (Eigen::AngleAxisd(35.0 * kDegToRad, Eigen::Vector3d::UnitZ())).toRotationMatrix();
   t.translation() = Eigen::Vector3d(12.0, -7.0, 3.0);
   for (auto& p : est) {
     const Eigen::Isometry3d m = t * p.pose();
@@ -123,7 +121,7 @@ TEST(EvalMetrics, ConstantOffsetIsRemovedByAnchoringNotIgnoredByRawAte) {
 TEST(EvalMetrics, ReportsHeadingDriftPerHundredMetres) {
   std::vector<TumPose> gt;
   std::vector<TumPose> est;
-  const double k = 0.5 * kDeg / 100.0;  // 0.5 deg per 100 m
+  const double k = 0.5 * kDegToRad / 100.0;  // 0.5 deg per 100 m
   Eigen::Vector3d pe = Eigen::Vector3d::Zero();
   for (int i = 0; i <= 600; ++i) {  // 300 m at 5 m/s, 10 Hz, straight along x
     TumPose g;
@@ -142,7 +140,7 @@ TEST(EvalMetrics, ReportsHeadingDriftPerHundredMetres) {
   EXPECT_NEAR(r.rpe_rotation_deg_per_100m, 0.5, 1e-6);
   EXPECT_NEAR(r.end_yaw_drift_deg, 0.5 * 3.0, 1e-6);
   ASSERT_EQ(r.relative.size(), 2U);  // 100 and 200 m segments fit in 300 m
-  EXPECT_GT(r.end_drift_m, 0.5 * 300.0 * 3.0 * kDeg / 2.0 * 0.9);  // lateral error ~ k L^2 / 2
+  EXPECT_GT(r.end_drift_m, 0.5 * 300.0 * 3.0 * kDegToRad / 2.0 * 0.9);  // lateral error ~ k L^2 / 2
 }
 
 TEST(EvalMetrics, InterpolatesGroundTruthBetweenSamples) {
@@ -185,17 +183,6 @@ TEST(EvalAlignment, RecoversKnownTransforms) {
   dst.clear();
   for (const auto& p : src) dst.push_back(yaw_only * p);
   EXPECT_TRUE(align_yaw_translation(src, dst).isApprox(yaw_only, 1e-9));
-}
-
-TEST(EvalTum, ParsesAndFormatsNanosecondTimesExactly) {
-  TimeNs t = 0;
-  ASSERT_TRUE(parse_seconds_ns("1717229700.123456789", t));
-  EXPECT_EQ(t, 1'717'229'700'123'456'789LL);
-  EXPECT_EQ(format_seconds_ns(t), "1717229700.123456789");
-  ASSERT_TRUE(parse_seconds_ns("12.5", t));
-  EXPECT_EQ(t, 12'500'000'000LL);
-  EXPECT_FALSE(parse_seconds_ns("12.5x", t));
-  EXPECT_FALSE(parse_seconds_ns("", t));
 }
 
 }  // namespace
