@@ -114,6 +114,13 @@ estimator:                      # LIO: feature extraction + robocentric iterated
     stationary_gyro_std: 0.01   # rad/s; gyro std below which the start is stationary
     stationary_accel_std: 0.05  # m/s^2; accelerometer std below which the start is stationary
     accel_bias: [0, 0, 0]       # m/s^2; [x, y, z] accelerometer bias from an off-line calibration
+  covariance:                   # the published pose covariance only (docs/accuracy.md, "Honest covariance"); no estimate changes
+    point_correlation: 4        # count; lidar points per independent one (N / N_eff): each scan's lidar information is divided by it
+    residual_scaling: true      # also divide it by the residuals' reduced chi-square when above 1
+    nis_scaling: true           # also divide it by the consistency window's mean NIS per degree of freedom when above 1
+    position_per_metre: 0.01    # m^2 per m travelled; position variance (each axis) of unmodelled errors per scan
+    attitude_per_metre: 0.000003  # rad^2 per m travelled; attitude variance (each axis) of unmodelled errors per scan
+    attitude_per_radian: 0.0001 # rad^2 per rad turned; attitude variance (each axis) of unmodelled errors per scan
   max_scan_points: 80000        # count; points per scan the estimator buffers hold
   imu_buffer: 4096              # count; IMU samples kept between two scans
   max_imu_gap_s: 0.05           # s; longer IMU intervals are counted as gaps

@@ -197,6 +197,7 @@ def solve3(m, v):
 
 
 STATUS_TRACKING = 1
+OVERRIDES = []  # --override KEY=VALUE: config keys for every replay
 COV_FLOOR_M2 = 1e-6  # (1 mm)^2 on each axis: the anchored error at the start is exactly zero
 
 
@@ -229,7 +230,7 @@ def consistency(gt_path, poses_path, cov_path):
     p_gt0, g0 = gt_at(est[first][0])
     e0 = est[first]
     r_anchor = mat_mul(quat_to_rot(*g0[4:8]), transpose(quat_to_rot(*e0[4:8])))
-    nees, inside, tracking, tracking_out = [], 0, 0, 0
+    nees, inside, tracking, tracking_out, errs, sigmas = [], 0, 0, 0, [], []
     for k in range(first, len(est)):
         t = est[k][0]
         if t > gt[-1][0] or int(cov[k][1]) == 0:  # after the ground truth, or initializing
@@ -246,6 +247,8 @@ def consistency(gt_path, poses_path, cov_path):
         x = solve3(m, err)
         q = sum(err[i] * x[i] for i in range(3)) if x is not None else float('inf')
         nees.append(q)
+        errs.append(math.sqrt(sum(x * x for x in err)))
+        sigmas.append(math.sqrt(max(m[0][0] + m[1][1] + m[2][2], 0.0)))
         ok = all(abs(err[i]) <= 3.0 * math.sqrt(max(m[i][i], 0.0)) for i in range(3))
         inside += ok
         if int(cov[k][1]) == STATUS_TRACKING:
@@ -255,7 +258,9 @@ def consistency(gt_path, poses_path, cov_path):
         return None
     return {'inside_3sigma_pct': 100.0 * inside / len(nees),
             'nees_median': statistics.median(nees), 'nees_p99': percentile(nees, 0.99),
-            'tracking_beyond_3sigma': tracking_out, 'tracking_poses': tracking}
+            'tracking_beyond_3sigma': tracking_out, 'tracking_poses': tracking,
+            'err_median_m': statistics.median(errs), 'sigma_median_m': statistics.median(sigmas),
+            'poses': len(nees), 'inside': inside}
 
 
 def counter(stats, key):
@@ -274,7 +279,8 @@ def run_drive(b, work, drive):
         linsd = os.path.join(b, 'src', 'app', 'linsd')
         rc = run([linsd, 'replay', '-c', os.path.join(sim, 'config.yaml'),
                   '--lidar', os.path.join(sim, 'lidar.pcap'), '--imu', os.path.join(sim, 'imu.xlog'),
-                  '--out', out, '--deterministic', '--no-progress', '--log-level', 'warn'], log)
+                  '--out', out, '--deterministic', '--no-progress', '--log-level', 'warn']
+                 + [x for kv in OVERRIDES for x in ('--set', kv)], log)
         if rc:
             raise RuntimeError(f'linsd replay exited {rc}')
         gt = os.path.join(sim, 'groundtruth.tum')
@@ -312,7 +318,8 @@ METRICS = [  # (column, result kind, lins-eval key, format)
 ]
 EXTRA = [('resets', 'resets', '{:d}'), ('degraded %', 'degraded_pct', '{:.1f}')]
 NEES = [('in 3σ %', 'inside_3sigma_pct', '{:.1f}'), ('NEES med', 'nees_median', '{:.2f}'),
-        ('NEES p99', 'nees_p99', '{:.1f}'), ('tracking > 3σ', 'tracking_beyond_3sigma', '{:d}')]
+        ('NEES p99', 'nees_p99', '{:.1f}'), ('tracking > 3σ', 'tracking_beyond_3sigma', '{:d}'),
+        ('err med m', 'err_median_m', '{:.2f}'), ('σ med m', 'sigma_median_m', '{:.2f}')]
 
 
 def nees_value(res, key):
@@ -377,6 +384,10 @@ def distribution(results):
             rows.append([name] + [f.format(x) if isinstance(x, int) else '{:.2f}'.format(x)
                                   for x in (statistics.median(vals), percentile(vals, 0.9),
                                             max(vals))])
+    scored = [r['nees'] for r in results if not r['error'] and r.get('nees')]
+    if scored:  # every pose of the set together: the issue's ">= 99 % of poses inside 3 sigma"
+        pooled = 100.0 * sum(n['inside'] for n in scored) / max(sum(n['poses'] for n in scored), 1)
+        rows.append(['all poses in 3σ %'] + ['{:.2f}'.format(pooled)] + ['-', '-'])
     failed = sum(1 for r in results if r['error'])
     return header, rows, failed
 
@@ -461,6 +472,8 @@ def main():
     ap.add_argument('--markdown', default=None, help='append the tables to this Markdown file')
     ap.add_argument('--plots', default=None, help='plot the worst drive per class into DIR')
     ap.add_argument('--bounds', default=None, help='check the drives against a bounds file')
+    ap.add_argument('--override', action='append', default=[], metavar='KEY=VALUE',
+                    help='a config key passed to linsd replay as --set KEY=VALUE (repeatable)')
     ap.add_argument('--generate', nargs=3, metavar=('SET', 'COUNT', 'FIRST_SEED'))
     a = ap.parse_args()
 
@@ -472,6 +485,7 @@ def main():
             print('\t'.join(str(x) for x in row))
         return 0
 
+    OVERRIDES.extend(a.override)
     b = os.path.abspath(a.build)
     work = os.path.abspath(a.work or os.path.join(b, 'bench-accuracy'))
     os.makedirs(os.path.join(work, 'logs'), exist_ok=True)

@@ -10,6 +10,7 @@ add_library(lins_estimator STATIC
   imu_propagation.cpp
   lidar_inertial_odometry.cpp
   lidar_inertial_odometry_resets.cpp
+  published_covariance.cpp
   robocentric_ieskf.cpp
   segmentation.cpp
   lidar_residuals.cpp

@@ -189,24 +189,39 @@ void LidarInertialOdometry::deskew_features(const Scan& scan, bool corrected) {
 }
 
 void LidarInertialOdometry::compose_and_reanchor(OdometryResult& result) {
-  const RelativeMotion m = filter_.reanchor();  // Eq. (19)
   const Mat3 r_w = world_body_.linear();
+  const Mat3 r_rel = filter_.state().q.toRotationMatrix();
+  const Vec3 p_rel = filter_.state().p;
+  // First-order covariance of [dp (world), dtheta (body)] through the composition, with the
+  // published covariance's cross terms (RobocentricIeskf::compose_published) and the model
+  // error of this motion (published_covariance.hpp (c)).
+  Mat6 jp = Mat6::Identity();
+  jp.block<3, 3>(0, 3) = -r_w * skew(p_rel);
+  jp.block<3, 3>(3, 3) = r_rel.transpose();
+  Mat6 jr = Mat6::Identity();
+  jr.block<3, 3>(0, 0) = r_w;
+  const Mat6 model = model_error(params_.covariance, r_rel, p_rel);
+  filter_.compose_published(jp, jr, model, world_cov_);
+  const RelativeMotion m = filter_.reanchor();  // Eq. (19)
   // Eq. (20), written for T_w_b = (x_w^{b_k})^-1: T_w_{b_{k+1}} = T_w_{b_k} T_{b_k}^{b_{k+1}}.
   Eigen::Isometry3d rel = Eigen::Isometry3d::Identity();
   rel.linear() = m.r;
   rel.translation() = m.p;
   world_body_ = world_body_ * rel;
   world_body_.linear() = Quat(world_body_.linear()).normalized().toRotationMatrix();
-  // First-order covariance of [dp (world), dtheta (body)] through the composition.
-  Mat6 jp = Mat6::Identity();
-  jp.block<3, 3>(0, 3) = -r_w * skew(m.p);
-  jp.block<3, 3>(3, 3) = m.r.transpose();
-  Mat6 jr = Mat6::Identity();
-  jr.block<3, 3>(0, 0) = r_w;
-  world_cov_ = jp * world_cov_ * jp.transpose() + jr * m.covariance * jr.transpose();
-  world_cov_ = 0.5 * (world_cov_ + world_cov_.transpose());
   result.relative_pose = rel;
-  result.relative_covariance = m.covariance;
+  result.relative_covariance = m.covariance + model;
+}
+
+void LidarInertialOdometry::update_published_covariance(const Scan& scan,
+                                                        const OdometryResult& result) {
+  // Issue 17 (published_covariance.hpp): the published covariance takes the lidar information
+  // only from a trusted scan, deflated by N / N_eff, the residuals' chi-square and the NIS;
+  // an inconsistent or flagged scan leaves it to the IMU. A reset restarted both covariances.
+  if (result.status == OdometryStatus::kReset || result.inconsistent || scan.suspect) return;
+  const UpdateInformation& u = filter_.last_update();
+  filter_.apply_published_update(
+      information_deflation(params_.covariance, u.reduced_chi2, consistency_.mean()));
 }
 
 void LidarInertialOdometry::prepare_next_maps() {
@@ -318,6 +333,7 @@ OdometryResult LidarInertialOdometry::process_scan(const Scan& scan) {
   }
   const bool degenerate = result.status == OdometryStatus::kDegenerate;
   downgrade_unverified(scan, result);
+  update_published_covariance(scan, result);
 
   t = Clock::now();
   deskew_features(scan, true);

@@ -59,6 +59,9 @@ RobocentricIeskf::RobocentricIeskf(const FilterParams& params, const ImuNoiseDen
 void RobocentricIeskf::reset(const LocalState& x, const StateCov& p) {
   x_ = x;
   p_ = p;
+  published_p_ = p;
+  published_cross_.setZero();  // a restarted local state owes nothing to the world error
+  last_update_.valid = false;
 }
 
 void RobocentricIeskf::propagate(const ImuReading& r0, const ImuReading& r1, double dt) {
@@ -66,6 +69,42 @@ void RobocentricIeskf::propagate(const ImuReading& r0, const ImuReading& r1, dou
   const LocalState begin = x_;
   propagate_nominal(x_, r0, r1, dt);
   propagate_covariance(p_, begin, r0, r1, dt, noise_);
+  propagate_covariance(published_p_, begin, r0, r1, dt, noise_);
+  // The cross covariance with the world pose: Phi C, Phi = I + F dt at the interval midpoint
+  // (as propagate_covariance evaluates Eq. (10)).
+  const Vec3 w_hat = 0.5 * (r0.gyro + r1.gyro) - begin.bg;
+  const Vec3 a_hat = 0.5 * (r0.accel + r1.accel) - begin.ba;
+  const Mat3 r_mid = (begin.q * exp_quat(0.5 * dt * w_hat)).toRotationMatrix();
+  const StateCov f = error_state_transition(r_mid, a_hat, w_hat);
+  published_cross_ += dt * (f * published_cross_);
+}
+
+void RobocentricIeskf::apply_published_update(double deflation) {
+  if (!last_update_.valid) return;
+  // P+ = (I - K H) P and C+ = (I - K H) C with K H = U G S' E^T, G = (I + S' P_pp)^-1,
+  // U = P E (as in update()).
+  const Mat6 s = last_update_.information / std::max(deflation, 1.0);
+  const PoseCols u = pose_cols(published_p_);
+  const Mat6 g =
+      Eigen::PartialPivLU<Mat6>(Mat6::Identity() + s * pose_block(published_p_)).inverse();
+  const Mat6 gs = g * s;
+  Mat6 cross_pose;
+  cross_pose << published_cross_.middleRows<3>(kIdxP), published_cross_.middleRows<3>(kIdxTheta);
+  published_cross_ -= u * (gs * cross_pose);
+  const StateCov p_new = published_p_ - u * gs * u.transpose();
+  published_p_ = 0.5 * (p_new + p_new.transpose());
+}
+
+void RobocentricIeskf::compose_published(const Mat6& jp, const Mat6& jr, const Mat6& model,
+                                         Mat6& world) {
+  Mat6 cp;  // Cov(local pose error, world error)
+  cp << published_cross_.middleRows<3>(kIdxP), published_cross_.middleRows<3>(kIdxTheta);
+  const Mat6 mixed = jr * cp * jp.transpose();
+  const Mat6 w = jp * world * jp.transpose() +
+                 jr * (pose_block(published_p_) + model) * jr.transpose() + mixed +
+                 mixed.transpose();
+  world = 0.5 * (w + w.transpose());
+  published_cross_ = published_cross_ * jp.transpose() + pose_cols(published_p_) * jr.transpose();
 }
 
 void RobocentricIeskf::add_constraint(const Vec3& q_b, const Vec3& n_l, double r, const Mat3& rot,
@@ -205,6 +244,7 @@ UpdateReport RobocentricIeskf::update(std::span<const FeaturePoint> edges,
                                       const FeatureVoxelMap& prev_edges,
                                       const FeatureVoxelMap& prev_planes) {
   UpdateReport report;
+  last_update_.valid = false;
   n_edges_ = std::min(edges.size(), edge_b_.size());
   n_planes_ = std::min(planes.size(), plane_b_.size());
   for (std::size_t i = 0; i < n_edges_; ++i) {
@@ -222,6 +262,8 @@ UpdateReport RobocentricIeskf::update(std::span<const FeaturePoint> edges,
   ErrorVec e = ErrorVec::Zero();
   Mat6 s6 = Mat6::Zero();
   Mat6 c6 = Mat6::Identity();  // (I + S P_pp)^-1 of the last iteration
+  double chi2 = 0.0;            // sum w r^2 / sigma^2 of the last iteration
+  std::uint32_t matches = 0;
   for (std::uint32_t j = 0; j < std::max<std::uint32_t>(1, params_.max_iterations); ++j) {
     const LocalState xj = boxplus(prior, e);  // Eq. (4)
     Accumulated acc;
@@ -235,6 +277,8 @@ UpdateReport RobocentricIeskf::update(std::span<const FeaturePoint> edges,
       x_ = prior;
       return report;
     }
+    chi2 = acc.wr2 / (params_.lidar_noise_std * params_.lidar_noise_std);
+    matches = acc.edges + acc.planes;
     Mat6 v;
     Vec6 lambda;
     remap_degenerate(acc, report, v, lambda);
@@ -265,6 +309,9 @@ UpdateReport RobocentricIeskf::update(std::span<const FeaturePoint> edges,
   p_ = 0.5 * (p_new + p_new.transpose());
   x_ = boxplus(prior, e);
   report.applied = true;
+  last_update_.information = s6;
+  last_update_.reduced_chi2 = matches > 6 ? chi2 / static_cast<double>(matches - 6) : 1.0;
+  last_update_.valid = true;
   return report;
 }
 
@@ -272,7 +319,7 @@ RelativeMotion RobocentricIeskf::reanchor() {
   RelativeMotion rel;
   rel.r = x_.q.toRotationMatrix();
   rel.p = x_.p;
-  rel.covariance = pose_block(p_);
+  rel.covariance = pose_block(published_p_);  // issue 17: the published one
   // Eq. (19): [0, R^T v, q0, b_a, b_g, R^T g]. The error of v' = R^T v with R = R^- Exp(dtheta)
   // is R^T dv + [v']_x dtheta (same for g); the relative pose gets zero covariance.
   const Mat3 rt = rel.r.transpose();
@@ -287,6 +334,9 @@ RelativeMotion RobocentricIeskf::reanchor() {
   j.block<3, 3>(kIdxG, kIdxTheta) = skew(g_new);
   const StateCov p_new = j * p_ * j.transpose();
   p_ = 0.5 * (p_new + p_new.transpose());
+  const StateCov pub_new = j * published_p_ * j.transpose();
+  published_p_ = 0.5 * (pub_new + pub_new.transpose());
+  published_cross_ = j * published_cross_;
   x_.p.setZero();
   x_.q.setIdentity();
   x_.v = v_new;

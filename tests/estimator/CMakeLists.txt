@@ -4,7 +4,7 @@ target_link_libraries(lins_estimator_test_support PUBLIC lins_estimator lins_opt
 
 lins_add_gtest(estimator_test
   SOURCES jacobian_test.cpp propagation_test.cpp feature_test.cpp lio_test.cpp
-          config_params_test.cpp
+          config_params_test.cpp published_covariance_test.cpp
   LIBS lins_estimator lins_estimator_test_support lins_alloc_counter lins_core)
 
 lins_add_benchmark(estimator_bench

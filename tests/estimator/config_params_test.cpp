@@ -24,8 +24,15 @@ TEST(EstimatorConfig, KeysReachTheParameters) {
   const Config c = default_config({"estimator.filter.max_iterations=2",
                                    "estimator.features.less_flat_voxel=0.4",
                                    "estimator.init.accel_bias=[0.1,0,-0.2]",
-                                   "estimator.imu_buffer=1000"});
+                                   "estimator.imu_buffer=1000",
+                                   "estimator.covariance.point_correlation=9",
+                                   "estimator.covariance.nis_scaling=false",
+                                   "estimator.covariance.attitude_per_radian=0.002"});
   const EstimatorParams p = params_from_config(c.estimator);
+  EXPECT_DOUBLE_EQ(p.covariance.point_correlation, 9.0);
+  EXPECT_FALSE(p.covariance.nis_scaling);
+  EXPECT_TRUE(p.covariance.residual_scaling);
+  EXPECT_DOUBLE_EQ(p.covariance.attitude_per_radian, 0.002);
   EXPECT_EQ(p.filter.max_iterations, 2U);
   EXPECT_FLOAT_EQ(p.features.less_flat_voxel, 0.4F);
   EXPECT_DOUBLE_EQ(p.init.accel_bias[2], -0.2);
@@ -58,6 +65,12 @@ TEST(EstimatorConfig, KeyInTheConfigChangesTheEstimator) {
   EXPECT_EQ(imu_only.degenerate, base.tracking + base.degenerate);
   const test::RunSummary one_iter = run_with({"estimator.filter.max_iterations=1"});
   for (const OdometryResult& r : one_iter.results) EXPECT_LE(r.iterations, 1U);
+  // A covariance key changes the published covariance, never the pose.
+  const test::RunSummary walk = run_with({"estimator.covariance.position_per_metre=1"});
+  ASSERT_EQ(walk.results.size(), base.results.size());
+  EXPECT_TRUE(walk.results.back().pose.matrix() == base.results.back().pose.matrix());
+  EXPECT_GT(walk.results.back().pose_covariance(0, 0),
+            base.results.back().pose_covariance(0, 0) + 0.5 * base.distance);
 }
 
 void expect_rejected(const std::string& set, const std::string& key) {
@@ -77,6 +90,8 @@ TEST(EstimatorConfig, OutOfRangeIsRejectedNamingTheKey) {
   expect_rejected("estimator.features.min_range=-1", "estimator.features.min_range");
   expect_rejected("estimator.init.accel_bias=[0,0,9]", "estimator.init.accel_bias");
   expect_rejected("estimator.filter.consistency_window=0", "estimator.filter.consistency_window");
+  expect_rejected("estimator.covariance.point_correlation=0.5",
+                  "estimator.covariance.point_correlation");
 }
 
 TEST(EstimatorConsistency, WindowedMeanNisPerDegreeOfFreedom) {

@@ -101,4 +101,15 @@ void score(const Sequence& seq, RunSummary& summary) {
   }
 }
 
+const Sequence& courtyard_sequence() {
+  static const Sequence seq = [] {
+    SequenceSpec spec;
+    spec.duration_s = 6.0;
+    spec.accel_noise = 0.02;
+    spec.gyro_noise = 0.002;
+    return make_sequence(courtyard_scene(), spec, rig_extrinsic());
+  }();
+  return seq;
+}
+
 }  // namespace lins::estimator::test

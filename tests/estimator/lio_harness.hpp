@@ -40,6 +40,9 @@ ExtrinsicConfig to_config(const Eigen::Isometry3d& lidar_in_body);
 Sequence make_sequence(const Scene& scene, const SequenceSpec& spec,
                        const Eigen::Isometry3d& lidar_in_body);
 
+/// 6 s in the courtyard with IMU noise (0.02 m/s^2, 0.002 rad/s), the rig extrinsic; built once.
+const Sequence& courtyard_sequence();
+
 struct RunSummary {
   std::vector<OdometryResult> results;  ///< `deskewed` pointers are cleared
   double distance = 0.0;                ///< ground-truth path length since initialization

@@ -17,16 +17,7 @@ using test::RunSummary;
 using test::Sequence;
 using test::SequenceSpec;
 
-const Sequence& courtyard_sequence() {
-  static const Sequence seq = [] {
-    SequenceSpec spec;
-    spec.duration_s = 6.0;
-    spec.accel_noise = 0.02;
-    spec.gyro_noise = 0.002;
-    return test::make_sequence(test::courtyard_scene(), spec, test::rig_extrinsic());
-  }();
-  return seq;
-}
+using test::courtyard_sequence;
 
 RunSummary run(const Sequence& seq, const Eigen::Isometry3d& extrinsic,
                EstimatorParams params = {}) {

@@ -15,6 +15,7 @@ if(TARGET lins-sim AND TARGET linsd AND TARGET lins-eval AND TARGET lins-decode)
       determinism_test.cpp
       input_sanity_test.cpp
       stream_integrity_test.cpp
+      pose_consistency.cpp
       daemon_process.cpp
       signals_test.cpp
       config_files_test.cpp

@@ -10,6 +10,7 @@
 
 #include "tests/reliability/fixtures.hpp"
 #include "tests/reliability/pcap_edit.hpp"
+#include "tests/reliability/pose_consistency.hpp"
 
 namespace lins::reliability {
 namespace {
@@ -102,6 +103,12 @@ TEST(ReliabilityStreamIntegrity, ForgedPacketFloodIsRejectedAndFlagged) {
   // The forgeries that pass (a few hundred among ~8 000 real packets of the flood) carry
   // points from elsewhere in the drive; the scans still register on the real majority.
   EXPECT_LE(m->end_drift_m, 2.0 * clean_drift + 0.3);
+  // Issue 17, honest covariance: no pose is published tracking with its error beyond 3 sigma.
+  const PoseConsistency c =
+      pose_consistency(city_drive().groundtruth(), r.poses(), r.dir / "poses.cov");
+  ASSERT_TRUE(c.ok);
+  EXPECT_GT(c.tracking, 0U);
+  EXPECT_EQ(c.tracking_outside, 0U) << "of " << c.tracking << " tracking poses";
   record("ForgedFlood",
          "forged " + std::to_string(flood.forged) + ", rejected rate " +
              fmt(stat(s, "counters.lidar.rejected_rate")) + " interleaved " +
@@ -111,7 +118,9 @@ TEST(ReliabilityStreamIntegrity, ForgedPacketFloodIsRejectedAndFlagged) {
              fmt(stat(s, "counters.poses.tracking")) + " (clean " +
              fmt(stat(clean, "counters.poses.tracking")) + "), degraded " +
              fmt(stat(s, "counters.poses.degraded")) + ", resets " +
-             fmt(stat(s, "counters.estimator.resets")));
+             fmt(stat(s, "counters.estimator.resets")) + "; in 3 sigma " +
+             std::to_string(c.inside) + " of " + std::to_string(c.poses) + ", tracking beyond " +
+             std::to_string(c.tracking_outside));
 }
 
 }  // namespace

@@ -78,10 +78,24 @@ struct EstimatorInitConfig {
   bool operator==(const EstimatorInitConfig&) const = default;
 };
 
+/// The published pose covariance (issue 17; docs/accuracy.md "Honest covariance"). Only what is
+/// published changes: the filter's own covariance, and so every estimate, is untouched.
+struct EstimatorCovarianceConfig {
+  double point_correlation = 4.0;     ///< estimator.covariance.point_correlation (N / N_eff)
+  bool residual_scaling = true;       ///< estimator.covariance.residual_scaling
+  bool nis_scaling = true;            ///< estimator.covariance.nis_scaling
+  double position_per_metre = 0.01;   ///< estimator.covariance.position_per_metre, m^2/m
+  double attitude_per_metre = 3e-6;   ///< estimator.covariance.attitude_per_metre, rad^2/m
+  double attitude_per_radian = 1e-4;  ///< estimator.covariance.attitude_per_radian, rad^2/rad
+
+  bool operator==(const EstimatorCovarianceConfig&) const = default;
+};
+
 struct EstimatorConfig {
   EstimatorFeaturesConfig features;
   EstimatorFilterConfig filter;
   EstimatorInitConfig init;
+  EstimatorCovarianceConfig covariance;
   std::uint32_t max_scan_points = 80'000;  ///< estimator.max_scan_points
   std::uint32_t imu_buffer = 4096;         ///< estimator.imu_buffer, samples
   double max_imu_gap_s = 0.05;             ///< estimator.max_imu_gap_s, s

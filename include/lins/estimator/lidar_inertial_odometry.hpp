@@ -72,6 +72,8 @@ class LidarInertialOdometry {
   [[nodiscard]] StateCov reset_covariance(TimeNs dt_ns) const;
   void deskew_features(const Scan& scan, bool corrected);
   void compose_and_reanchor(OdometryResult& result);
+  /// The lidar update of the published covariance, when the scan is trusted (issue 17).
+  void update_published_covariance(const Scan& scan, const OdometryResult& result);
   /// Composition with a non-finite result (never expected): the world pose and covariance of
   /// the previous scan are kept and the scan is reported as a non-finite reset.
   void guard_world_pose(const Eigen::Isometry3d& before, const Mat6& cov_before,

@@ -15,6 +15,7 @@
 #include "lins/estimator/feature_voxel_map.hpp"
 #include "lins/estimator/imu_propagation.hpp"
 #include "lins/estimator/lidar_residuals.hpp"
+#include "lins/estimator/published_covariance.hpp"
 #include "lins/estimator/robocentric_state.hpp"
 
 namespace lins::estimator {
@@ -63,6 +64,19 @@ class RobocentricIeskf {
   [[nodiscard]] const LocalState& state() const noexcept { return x_; }
   [[nodiscard]] const StateCov& covariance() const noexcept { return p_; }
   [[nodiscard]] const LidarExtrinsic& extrinsic() const noexcept { return extrinsic_; }
+  /// The lidar information of the last update call (invalid when it applied none).
+  [[nodiscard]] const UpdateInformation& last_update() const noexcept { return last_update_; }
+  /// The published covariance (issue 17, published_covariance.hpp): propagated and re-anchored
+  /// with the filter's, updated only through apply_published_update().
+  [[nodiscard]] const StateCov& published_covariance() const noexcept { return published_p_; }
+  /// Eq. (18) on the published covariance with the last update's information divided by
+  /// `deflation` (>= 1); not called for an untrusted scan, which then keeps the IMU prior.
+  void apply_published_update(double deflation);
+  /// Eq. (20) on the published world covariance [dp (world), dtheta (body)], called before
+  /// reanchor(): world <- jp world jp^T + jr (P_pose + model) jr^T plus the cross terms with the
+  /// local state, which is how a velocity or bias error common to successive scans grows the
+  /// position error with time instead of as a random walk of independent increments.
+  void compose_published(const Mat6& jp, const Mat6& jr, const Mat6& model, Mat6& world);
 
  private:
   /// A correspondence of Eq. (13) for one feature, found with the feature at `at` (in l_k).
@@ -100,6 +114,11 @@ class RobocentricIeskf {
   LidarExtrinsic extrinsic_;
   LocalState x_;
   StateCov p_ = StateCov::Zero();
+  StateCov published_p_ = StateCov::Zero();
+  /// Cov(local error, world pose error) of the published covariance, 18x6.
+  Eigen::Matrix<double, kStateDim, 6> published_cross_ =
+      Eigen::Matrix<double, kStateDim, 6>::Zero();
+  UpdateInformation last_update_;
   std::vector<Vec3> edge_b_;  ///< current features in the IMU frame, q_b = R_l^b p + p_l^b
   std::vector<Vec3> plane_b_;
   std::vector<Match> edge_match_;
