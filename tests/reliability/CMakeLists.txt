@@ -14,6 +14,7 @@ lins_add_gtest(reliability_test
     determinism_test.cpp
     input_sanity_test.cpp
     stream_integrity_test.cpp
+    pose_consistency.cpp
     daemon_process.cpp
     signals_test.cpp
     config_files_test.cpp
