@@ -54,6 +54,11 @@ target_compile_options(lins_options INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align -Woverloaded-virtual
   -Wdouble-promotion -Wimplicit-fallthrough
   $<$<BOOL:${LINS_WERROR}>:-Werror>)
+# Release (-O3; the packages, tools/build-deb.sh) with GCC 12: -O3's inlining surfaces the same
+# -Warray-bounds/-Wstringop-overflow/-Wrestrict false positives inside libstdc++'s std::string
+# that the PCH section below hides (GCC PRs 105329, 105651; fixed in 13). The -O2 builds keep them.
+target_compile_options(lins_options INTERFACE
+  $<$<AND:$<CONFIG:Release>,$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-array-bounds;-Wno-stringop-overflow;-Wno-restrict>)
 target_include_directories(lins_options INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

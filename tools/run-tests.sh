@@ -2,6 +2,9 @@
 # The project's test command (README's second command; .ci/run calls it unchanged).
 #  1. installs the Debian packages (tools/install-deps.sh),
 #  2. builds everything with g++ (warnings are errors) and runs every GoogleTest through ctest,
+#  2a. the arm64 stage (tools/test-arm64.sh): a Release cross build for arm64, the decoder and
+#     ring tests and an estimator drive under qemu-aarch64, drift compared with amd64's;
+#     LINS_SKIP_ARM64=1 skips it, except in CI (CI=true), where a missing qemu fails the run.
 #  3. with clang present: builds the libFuzzer targets (ASan+UBSan) and runs each for a bounded time,
 #  4. builds the pipeline tests under ThreadSanitizer and runs them.
 #  5. optional (LINS_ASAN_SUITE=1): the whole GoogleTest suite again under ASan+UBSan (build-asan);
@@ -9,7 +12,8 @@
 #     pipeline with all five threads, the live daemon) under TSan, not only the ring stress tests
 #     (build-tsan).
 # Environment: LINS_FUZZ_SECONDS (default 20 per target), LINS_SKIP_SANITIZERS=1 to skip 3 to 6,
-# LINS_JOBS (default 2).
+# LINS_JOBS (default 2), LINS_SKIP_ARM64=1 to skip 2a (not in CI), LINS_ARM64_PACKAGE=1 to also
+# build and check the arm64 .deb packages in 2a.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -23,6 +27,13 @@ cmake --build build -j"$jobs"
 
 echo "== unit, golden and end-to-end tests"
 ctest --test-dir build --output-on-failure -j"$jobs" --timeout 900
+
+if [ "${LINS_SKIP_ARM64:-0}" = "1" ] && [ "${CI:-}" != "true" ]; then
+  echo "== arm64 stage skipped (LINS_SKIP_ARM64=1)"
+else
+  echo "== arm64: Release cross build, tests under qemu-aarch64"
+  bash tools/test-arm64.sh
+fi
 
 if [ "${LINS_SKIP_SANITIZERS:-0}" = "1" ]; then
   echo "== sanitizer and fuzz stages skipped (LINS_SKIP_SANITIZERS=1)"
