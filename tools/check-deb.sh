@@ -17,13 +17,14 @@ case "$arch" in
 esac
 fail() { echo "check-deb: FAIL: $*" >&2; exit 1; }
 one_file() {  # one_file GLOB: the single file matching it
-  local matches=("$dir"/$1)
-  [ ${#matches[@]} -eq 1 ] && [ -f "${matches[0]}" ] || fail "expected one $1 in $dir, found ${#matches[@]}"
+  local matches
+  mapfile -t matches < <(compgen -G "$dir/$1")
+  [ ${#matches[@]} -eq 1 ] || fail "expected one $1 in $dir, found ${#matches[@]}"
   echo "${matches[0]}"
 }
 field() { dpkg-deb -f "$1" "$2"; }
-build_id() { LC_ALL=C readelf -n "$1" | sed -n 's/^ *Build ID: *\([0-9a-f]*\)$/\1/p'; }
-has_debug_info() { LC_ALL=C readelf -S -W "$1" | grep -q '\.debug_info'; }
+build_id() { LC_ALL=C readelf -n "$1" 2>/dev/null | sed -n 's/^ *Build ID: *\([0-9a-f]*\)$/\1/p'; }
+has_debug_info() { [[ $(LC_ALL=C readelf -S -W "$1" 2>/dev/null) == *" .debug_info "* ]]; }
 
 main_deb=$(one_file "linsd_*_$arch.deb")
 dbg_deb=$(one_file "linsd-dbgsym_*_$arch.deb")
