@@ -16,6 +16,10 @@ if(LINSD_CONFIG_FILE_OVERRIDE)
 else()
   set(LINSD_CONFIG_FILE "${linsd_sysconfdir}/linsd/${LINSD_CONFIG_NAME}")
 endif()
+# One work folder per destination: CPack (package_test) and install_layout_test may install
+# from the same build at the same time, each with its own unit.
+string(MD5 linsd_destination "$ENV{DESTDIR}|${CMAKE_INSTALL_PREFIX}")
+set(LINSD_UNIT_WORK "${LINSD_UNIT_WORK}/${linsd_destination}")
 configure_file("${LINSD_UNIT_TEMPLATE}" "${LINSD_UNIT_WORK}/linsd.service" @ONLY)
 if(IS_ABSOLUTE "${LINSD_UNIT_INSTALL_DIR}")
   set(unit_dir "${LINSD_UNIT_INSTALL_DIR}")
