@@ -39,8 +39,11 @@ arm64_prefix=/opt/lins-arm64
 yaml_version=$(dpkg-query -W -f='${Version}' libyaml-cpp0.7:arm64)
 if [ "$(cat "$arm64_prefix/.yaml-cpp-version" 2>/dev/null)" != "$yaml_version" ]; then
   debs=$(mktemp -d)
-  (cd "$debs" && apt-get download -qq -o APT::Sandbox::User=root \
-     "libyaml-cpp-dev:arm64=$yaml_version" "libyaml-cpp0.7:arm64=$yaml_version")
+  download() {
+    (cd "$debs" && apt-get download -qq -o APT::Sandbox::User=root \
+       "libyaml-cpp-dev:arm64=$yaml_version" "libyaml-cpp0.7:arm64=$yaml_version")
+  }
+  download || { apt-get update -qq && download; }  # stale or cleaned package lists
   rm -rf "$arm64_prefix" && mkdir -p "$arm64_prefix"
   for deb in "$debs"/*.deb; do dpkg-deb -x "$deb" "$arm64_prefix"; done
   rm -rf "$debs"
