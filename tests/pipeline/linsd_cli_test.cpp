@@ -28,7 +28,7 @@ std::string data(const char* name) {
   return std::string(LINS_PIPELINE_TEST_DATA) + "/" + name;
 }
 
-TEST(pipeline_linsd_cli, CheckConfigPrintsTheEffectiveConfiguration) {
+TEST(LinsdCli, CheckConfigPrintsTheEffectiveConfiguration) {
   const Result r = run_linsd("--check-config " + data("good_mavlink.yaml"));
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("vlp16_hires"), std::string::npos) << r.output;
@@ -37,14 +37,14 @@ TEST(pipeline_linsd_cli, CheckConfigPrintsTheEffectiveConfiguration) {
   EXPECT_NE(r.output.find("max_range"), std::string::npos) << "defaults are printed too";
 }
 
-TEST(pipeline_linsd_cli, CheckConfigAppliesOverrides) {
+TEST(LinsdCli, CheckConfigAppliesOverrides) {
   const Result r =
       run_linsd("--check-config " + data("good_mavlink.yaml") + " --set lidar.port=2370");
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("2370"), std::string::npos) << r.output;
 }
 
-TEST(pipeline_linsd_cli, CheckConfigRejectsAnUnknownKeyNamingFileKeyAndLine) {
+TEST(LinsdCli, CheckConfigRejectsAnUnknownKeyNamingFileKeyAndLine) {
   const Result r = run_linsd("--check-config " + data("bad_unknown_key.yaml"));
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("bad_unknown_key.yaml"), std::string::npos) << r.output;
@@ -52,7 +52,7 @@ TEST(pipeline_linsd_cli, CheckConfigRejectsAnUnknownKeyNamingFileKeyAndLine) {
   EXPECT_NE(r.output.find(":3"), std::string::npos) << "line of the key: " << r.output;
 }
 
-TEST(pipeline_linsd_cli, CheckConfigRejectsBadOutputSettings) {
+TEST(LinsdCli, CheckConfigRejectsBadOutputSettings) {
   Result r = run_linsd("--check-config " + data("bad_output_format.yaml"));
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("format"), std::string::npos) << r.output;
@@ -61,13 +61,13 @@ TEST(pipeline_linsd_cli, CheckConfigRejectsBadOutputSettings) {
   EXPECT_NE(r.output.find("destination"), std::string::npos) << r.output;
 }
 
-TEST(pipeline_linsd_cli, CheckConfigOnAMissingFileFails) {
+TEST(LinsdCli, CheckConfigOnAMissingFileFails) {
   const Result r = run_linsd("--check-config " + data("does_not_exist.yaml"));
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("does_not_exist.yaml"), std::string::npos) << r.output;
 }
 
-TEST(pipeline_linsd_cli, UsageErrorsExitWithTwo) {
+TEST(LinsdCli, UsageErrorsExitWithTwo) {
   EXPECT_EQ(run_linsd("replay -c " + data("good_mavlink.yaml")).code, 2) << "--lidar missing";
   EXPECT_EQ(run_linsd("fly").code, 2);
   EXPECT_EQ(run_linsd("replay -c x.yaml --lidar a --imu b --out c --speed fast").code, 2);

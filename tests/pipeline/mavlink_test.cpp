@@ -34,7 +34,7 @@ PoseSample yawed_pose() {
   return p;
 }
 
-TEST(pipeline_mavlink, X25CheckValueAndCrcExtra) {
+TEST(MavlinkOdometry, X25CheckValueAndCrcExtra) {
   EXPECT_EQ(crc16_x25(std::string_view("123456789")), 0x6F91);
   EXPECT_EQ(mavlink_crc_extra("ODOMETRY", kOdometryWireFields), 91);
   EXPECT_EQ(mavlink_crc_extra("HEARTBEAT", kHeartbeatWireFields), 50);
@@ -44,7 +44,7 @@ TEST(pipeline_mavlink, X25CheckValueAndCrcExtra) {
   EXPECT_NE(mavlink_crc_extra("ODOMETRY", fields), 91);
 }
 
-TEST(pipeline_mavlink, OdometryFrameLayout) {
+TEST(MavlinkOdometry, OdometryFrameLayout) {
   Buffer buf{};
   const MavlinkHeader h{17, 1, kMavCompIdVisualInertialOdometry};
   const MavlinkOdometry o = odometry_from_pose(yawed_pose());
@@ -76,7 +76,7 @@ TEST(pipeline_mavlink, OdometryFrameLayout) {
   EXPECT_EQ(frame->frame_size, n);
 }
 
-TEST(pipeline_mavlink, TrailingZeroTruncationAndZeroExtension) {
+TEST(MavlinkOdometry, TrailingZeroTruncationAndZeroExtension) {
   MavlinkOdometry o;
   o.time_usec = 5;
   o.estimator_type = 0;
@@ -95,7 +95,7 @@ TEST(pipeline_mavlink, TrailingZeroTruncationAndZeroExtension) {
   EXPECT_EQ(back->child_frame_id, kMavFrameBodyFrd);
 }
 
-TEST(pipeline_mavlink, HeartbeatLayoutAndCorruptionRejected) {
+TEST(MavlinkOdometry, HeartbeatLayoutAndCorruptionRejected) {
   Buffer buf{};
   MavlinkHeartbeat hb;
   hb.system_status = kMavStateActive;
@@ -115,7 +115,7 @@ TEST(pipeline_mavlink, HeartbeatLayoutAndCorruptionRejected) {
             MavlinkDecodeError::kTruncated);
 }
 
-TEST(pipeline_mavlink, FrameConversionToFrd) {
+TEST(MavlinkOdometry, FrameConversionToFrd) {
   const MavlinkOdometry o = odometry_from_pose(yawed_pose());
   EXPECT_FLOAT_EQ(o.position[0], 1.F);
   EXPECT_FLOAT_EQ(o.position[1], -2.F);
@@ -144,7 +144,7 @@ TEST(pipeline_mavlink, FrameConversionToFrd) {
   EXPECT_NEAR(back.orientation[3], std::sqrt(0.5), 1e-6);
 }
 
-TEST(pipeline_mavlink, UnknownCovarianceAndQuality) {
+TEST(MavlinkOdometry, UnknownCovarianceAndQuality) {
   PoseSample p = yawed_pose();
   p.covariance_valid = false;
   p.status = PoseStatus::kReset;
@@ -165,7 +165,7 @@ TEST(pipeline_mavlink, UnknownCovarianceAndQuality) {
   }
 }
 
-TEST(pipeline_mavlink, InitializingPoseHasUnknownCovarianceAndFailedQuality) {
+TEST(MavlinkOdometry, InitializingPoseHasUnknownCovarianceAndFailedQuality) {
   PoseSample p;  // what the output stage sends before the first estimate
   p.status = PoseStatus::kInitializing;
   const MavlinkOdometry o = odometry_from_pose(p);
@@ -179,7 +179,7 @@ TEST(pipeline_mavlink, InitializingPoseHasUnknownCovarianceAndFailedQuality) {
 // ---- independent decoder ------------------------------------------------------------------
 using test::json_numbers;
 
-TEST(pipeline_mavlink, IndependentDecoderAgrees) {
+TEST(MavlinkOdometry, IndependentDecoderAgrees) {
   if (const std::string why = test::node_mavlink_missing(); !why.empty()) GTEST_SKIP() << why;
   const auto file = std::filesystem::temp_directory_path() / "pipeline_mavlink_frames.bin";
   std::ofstream os(file, std::ios::binary);

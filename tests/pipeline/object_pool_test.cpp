@@ -11,7 +11,7 @@
 namespace lins::pipeline {
 namespace {
 
-TEST(pipeline_pool, HandsOutEveryBufferOnceThenReportsExhaustion) {
+TEST(ObjectPool, HandsOutEveryBufferOnceThenReportsExhaustion) {
   ObjectPool<std::vector<int>> pool(4, std::vector<int>(100, 7));
   std::set<std::uint32_t> seen;
   for (int i = 0; i < 4; ++i) {
@@ -32,7 +32,7 @@ TEST(pipeline_pool, HandsOutEveryBufferOnceThenReportsExhaustion) {
   EXPECT_EQ(*again, 2U);
 }
 
-TEST(pipeline_pool, BuffersTravelByIndexBetweenThreads) {
+TEST(ObjectPool, BuffersTravelByIndexBetweenThreads) {
   // Producer fills a buffer and passes its index through a ring; the consumer checks and
   // releases it. Buffers must never be handed out twice at once.
   ObjectPool<std::vector<std::uint64_t>> pool(8, std::vector<std::uint64_t>(64));

@@ -47,13 +47,13 @@ constexpr std::string_view kDocumentedHex =
     "0000000000000000000000000000803e0000000000000000000000006f12833a00000000000000006f12833a"
     "000000006f12833bf858e7ff";
 
-TEST(pipeline_pose_message, Crc32cCheckValue) {
+TEST(PoseMessage, Crc32cCheckValue) {
   const std::string_view check = "123456789";
   EXPECT_EQ(crc32c(ByteSpan(reinterpret_cast<const std::uint8_t*>(check.data()), check.size())),
             0xE3069283U);
 }
 
-TEST(pipeline_pose_message, EncodesTheDocumentedTestVector) {
+TEST(PoseMessage, EncodesTheDocumentedTestVector) {
   PoseMessageBytes bytes{};
   encode_pose_message(documented_message(), bytes);
   const auto expected = from_hex(kDocumentedHex);
@@ -62,7 +62,7 @@ TEST(pipeline_pose_message, EncodesTheDocumentedTestVector) {
   EXPECT_EQ(load_le<std::uint32_t>(bytes, pose_offset::kChecksum), 0xFFE758F8U);
 }
 
-TEST(pipeline_pose_message, RoundTrip) {
+TEST(PoseMessage, RoundTrip) {
   const PoseMessage in = documented_message();
   PoseMessageBytes bytes{};
   encode_pose_message(in, bytes);
@@ -80,7 +80,7 @@ TEST(pipeline_pose_message, RoundTrip) {
   EXPECT_TRUE(out->pose.covariance_valid);
 }
 
-TEST(pipeline_pose_message, RejectsEveryCorruptedByte) {
+TEST(PoseMessage, RejectsEveryCorruptedByte) {
   PoseMessageBytes good{};
   encode_pose_message(documented_message(), good);
   for (std::size_t i = 0; i < good.size(); ++i) {
@@ -94,7 +94,7 @@ TEST(pipeline_pose_message, RejectsEveryCorruptedByte) {
   }
 }
 
-TEST(pipeline_pose_message, ReportsLengthMagicVersionAndStatusErrors) {
+TEST(PoseMessage, ReportsLengthMagicVersionAndStatusErrors) {
   PoseMessageBytes good{};
   encode_pose_message(documented_message(), good);
   EXPECT_EQ(decode_pose_message(ByteSpan(good).first(187)).error(), PoseDecodeError::kTooShort);
@@ -124,7 +124,7 @@ namespace {
 
 // The status message (issue 17): round trip, every corrupted byte rejected, and a pose reader
 // skips it (bad magic) instead of taking it for a pose.
-TEST(pipeline_status_message, RoundTripAndPoseReadersSkipIt) {
+TEST(StatusMessage, RoundTripAndPoseReadersSkipIt) {
   StatusMessage m;
   m.state = StreamState::kImuLost;
   m.sensors = kStatusSensorLidar;

@@ -34,7 +34,7 @@ StreamConfig udp_to(const LoopbackReceiver& rx, PoseFormat f = PoseFormat::kLins
   return c;
 }
 
-TEST(pipeline_publisher, LinsdDatagramsArriveInOrder) {
+TEST(PosePublisher, LinsdDatagramsArriveInOrder) {
   LoopbackReceiver rx;
   PosePublisher pub(udp_to(rx));
   EXPECT_FALSE(pub.stream(0).sink().endpoint().multicast);
@@ -52,7 +52,7 @@ TEST(pipeline_publisher, LinsdDatagramsArriveInOrder) {
   EXPECT_EQ(pub.stats().send_errors, 0U);
 }
 
-TEST(pipeline_publisher, MavlinkSendsHeartbeatOncePerSecond) {
+TEST(PosePublisher, MavlinkSendsHeartbeatOncePerSecond) {
   LoopbackReceiver rx;
   PosePublisher pub(udp_to(rx, PoseFormat::kMavlink));
   // 0.0 s (heartbeat + pose), 0.5 s (pose), 1.0 s (heartbeat + pose).
@@ -72,7 +72,7 @@ TEST(pipeline_publisher, MavlinkSendsHeartbeatOncePerSecond) {
   EXPECT_EQ(pub.stats().sent, 3U);
 }
 
-TEST(pipeline_publisher, SendErrorsAreCountedNotThrown) {
+TEST(PosePublisher, SendErrorsAreCountedNotThrown) {
   StreamConfig c;
   c.destination = "255.255.255.255:9";  // broadcast without SO_BROADCAST: EACCES
   PosePublisher pub(c);
@@ -83,7 +83,7 @@ TEST(pipeline_publisher, SendErrorsAreCountedNotThrown) {
   EXPECT_NE(pub.stats().last_errno, 0);
 }
 
-TEST(pipeline_publisher, BadDestinationsFailAtStartup) {
+TEST(PosePublisher, BadDestinationsFailAtStartup) {
   StreamConfig c;
   c.destination = "127.0.0.1";
   EXPECT_THROW(PosePublisher{c}, std::runtime_error);
@@ -109,7 +109,7 @@ TEST(pipeline_publisher, BadDestinationsFailAtStartup) {
   EXPECT_FALSE(resolve_udp_endpoint("[::1]:9870").multicast);
 }
 
-TEST(pipeline_publisher, StreamsKeepTheirOwnSequencesAndRates) {
+TEST(PosePublisher, StreamsKeepTheirOwnSequencesAndRates) {
   LoopbackReceiver a;
   LoopbackReceiver b;
   StreamConfig every = udp_to(a);
@@ -151,7 +151,7 @@ std::vector<TimeNs> decimate(double rate_hz, double seconds, TimeNs gap_at = -1,
   return out;
 }
 
-TEST(pipeline_rate_decimator, EvenlySpacedAtTheConfiguredRate) {
+TEST(RateDecimator, EvenlySpacedAtTheConfiguredRate) {
   for (const double rate : {1.0, 7.0, 30.0, 50.0, 133.0, 200.0}) {
     const auto sent = decimate(rate, 20.0);
     const double expected = 20.0 * rate;
@@ -169,7 +169,7 @@ TEST(pipeline_rate_decimator, EvenlySpacedAtTheConfiguredRate) {
   EXPECT_EQ(decimate(1000.0, 1.0).size(), 400U) << "above the IMU rate: every sample";
 }
 
-TEST(pipeline_rate_decimator, AGapRestartsTheSlotsInsteadOfBursting) {
+TEST(RateDecimator, AGapRestartsTheSlotsInsteadOfBursting) {
   // 2 s of 10 Hz, then the samples jump 5 s ahead (a pause in the IMU data).
   const auto sent = decimate(10.0, 4.0, 2 * kNsPerSec, 5 * kNsPerSec);
   for (std::size_t k = 1; k < sent.size(); ++k) {

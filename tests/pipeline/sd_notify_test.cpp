@@ -14,7 +14,7 @@
 namespace lins::pipeline {
 namespace {
 
-TEST(pipeline_sd_notify, SendsReadyAndWatchdogToTheNotifySocket) {
+TEST(SdNotify, SendsReadyAndWatchdogToTheNotifySocket) {
   const auto path = std::filesystem::temp_directory_path() /
                     ("pipeline_notify_" + std::to_string(::getpid()) + ".sock");
   std::filesystem::remove(path);

@@ -15,7 +15,7 @@ namespace {
 
 using namespace std::chrono_literals;
 
-TEST(pipeline_ring, FifoOrderAndCapacity) {
+TEST(SpscRing, FifoOrderAndCapacity) {
   SpscRing<int> ring(5);
   EXPECT_EQ(ring.capacity(), 5U);
   for (int i = 0; i < 5; ++i) EXPECT_TRUE(ring.try_push(i));
@@ -38,7 +38,7 @@ TEST(pipeline_ring, FifoOrderAndCapacity) {
   EXPECT_EQ(ring.stats().dropped(), 0U);
 }
 
-TEST(pipeline_ring, TryPushNeverCountsDrops) {
+TEST(SpscRing, TryPushNeverCountsDrops) {
   SpscRing<int> ring(2, OverflowPolicy::kDropOldest);
   EXPECT_TRUE(ring.try_push(1));
   EXPECT_TRUE(ring.try_push(2));
@@ -46,7 +46,7 @@ TEST(pipeline_ring, TryPushNeverCountsDrops) {
   EXPECT_EQ(ring.stats().dropped(), 0U);
 }
 
-TEST(pipeline_ring, DropNewestKeepsQueuedElements) {
+TEST(SpscRing, DropNewestKeepsQueuedElements) {
   SpscRing<int> ring(3, OverflowPolicy::kDropNewest);
   for (int i = 0; i < 3; ++i) EXPECT_EQ(ring.push(i), PushResult::kPushed);
   EXPECT_EQ(ring.push(3), PushResult::kDroppedNewest);
@@ -61,7 +61,7 @@ TEST(pipeline_ring, DropNewestKeepsQueuedElements) {
   EXPECT_FALSE(ring.try_pop(v));
 }
 
-TEST(pipeline_ring, DropOldestKeepsNewestElements) {
+TEST(SpscRing, DropOldestKeepsNewestElements) {
   SpscRing<int> ring(3, OverflowPolicy::kDropOldest);
   for (int i = 0; i < 7; ++i) ring.push(i);
   EXPECT_EQ(ring.stats().dropped_oldest, 4U);
@@ -78,7 +78,7 @@ TEST(pipeline_ring, DropOldestKeepsNewestElements) {
   EXPECT_EQ(v, 10);
 }
 
-TEST(pipeline_ring, BlockPolicyWaitsForRoomThenTimesOut) {
+TEST(SpscRing, BlockPolicyWaitsForRoomThenTimesOut) {
   SpscRing<int> ring(1, OverflowPolicy::kBlock, 20ms);
   EXPECT_EQ(ring.push(1), PushResult::kPushed);
   const auto t0 = std::chrono::steady_clock::now();
@@ -100,7 +100,7 @@ TEST(pipeline_ring, BlockPolicyWaitsForRoomThenTimesOut) {
   EXPECT_EQ(v, 3);
 }
 
-TEST(pipeline_ring, PopWaitTimesOutWhenEmptyAndWakesOnPush) {
+TEST(SpscRing, PopWaitTimesOutWhenEmptyAndWakesOnPush) {
   SpscRing<int> ring(4);
   int v = 0;
   const auto t0 = std::chrono::steady_clock::now();
@@ -120,7 +120,7 @@ TEST(pipeline_ring, PopWaitTimesOutWhenEmptyAndWakesOnPush) {
   producer.join();
 }
 
-TEST(pipeline_ring, MaxDepthIsTheLargestBacklogSeenAndWindowsReset) {
+TEST(SpscRing, MaxDepthIsTheLargestBacklogSeenAndWindowsReset) {
   SpscRing<int> ring(8);
   for (int i = 0; i < 5; ++i) ASSERT_TRUE(ring.try_push(i));
   int v = 0;
@@ -136,7 +136,7 @@ TEST(pipeline_ring, MaxDepthIsTheLargestBacklogSeenAndWindowsReset) {
   EXPECT_EQ(ring.stats().max_depth, 5U);  // the whole-run maximum stays
 }
 
-TEST(pipeline_ring, RejectsZeroCapacity) {
+TEST(SpscRing, RejectsZeroCapacity) {
   EXPECT_THROW(SpscRing<int>(0), std::invalid_argument);
 }
 
@@ -204,13 +204,13 @@ void run_stress(OverflowPolicy policy, std::uint64_t count) {
   }
 }
 
-TEST(pipeline_ring, ThreadedStressDropNewest) {
+TEST(SpscRing, ThreadedStressDropNewest) {
   run_stress(OverflowPolicy::kDropNewest, 200'000);
 }
-TEST(pipeline_ring, ThreadedStressDropOldest) {
+TEST(SpscRing, ThreadedStressDropOldest) {
   run_stress(OverflowPolicy::kDropOldest, 200'000);
 }
-TEST(pipeline_ring, ThreadedStressBlock) {
+TEST(SpscRing, ThreadedStressBlock) {
   run_stress(OverflowPolicy::kBlock, 50'000);
 }
 

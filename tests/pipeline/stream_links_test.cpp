@@ -104,7 +104,7 @@ Decoded decode(const std::string& name, const std::vector<std::uint8_t>& bytes, 
   return d;
 }
 
-TEST(pipeline_stream_links, EveryStreamDecodesAtItsRateWithTheConfiguredIds) {
+TEST(StreamLinks, EveryStreamDecodesAtItsRateWithTheConfiguredIds) {
   if (const std::string why = test::node_mavlink_missing(); !why.empty()) GTEST_SKIP() << why;
   LoopbackReceiver mav_udp;
   LoopbackReceiver linsd_udp;
@@ -157,7 +157,7 @@ TEST(pipeline_stream_links, EveryStreamDecodesAtItsRateWithTheConfiguredIds) {
   EXPECT_EQ(pub.stream(1).stats().sent, static_cast<std::uint64_t>(s.odometry));
 }
 
-TEST(pipeline_stream_links, AFullSerialLineDropsAndCountsWithoutDelayingOtherStreams) {
+TEST(StreamLinks, AFullSerialLineDropsAndCountsWithoutDelayingOtherStreams) {
   LoopbackReceiver udp;
   PseudoTerminal pty;  // never read until the end: the line fills up
   StreamConfig serial;
