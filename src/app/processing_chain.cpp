@@ -69,7 +69,7 @@ std::optional<OdometryUpdate> EstimationChain::process_odometry(const Scan& scan
   o.covariance = r.pose_covariance;
   o.reset = rec.reset;
   o.status = rec.reset                                            ? PoseStatus::kReset
-             : r.status == estimator::OdometryStatus::kDegenerate ? PoseStatus::kDegraded
+             : r.status == estimator::OdometryStatus::kDegraded ? PoseStatus::kDegraded
                                                                   : PoseStatus::kTracking;
   return o;
 }

@@ -316,12 +316,12 @@ OdometryResult LidarInertialOdometry::process_scan(const Scan& scan) {
   } else if (inconsistent) {
     // Lidar and IMU disagree scan after scan (wrong extrinsic, miscalibrated IMU): the update
     // is kept (the lidar usually still constrains the motion) but the pose is degraded.
-    result.status = OdometryStatus::kDegenerate;
+    result.status = OdometryStatus::kDegraded;
     result.inconsistent = true;
     ++counters_.degenerate_scans;
     ++counters_.inconsistent_scans;
   } else if (!report.applied || report.degenerate_directions > 0) {
-    result.status = OdometryStatus::kDegenerate;
+    result.status = OdometryStatus::kDegraded;
     ++counters_.degenerate_scans;
     if (!report.applied) ++counters_.insufficient_scans;
   } else {
@@ -331,7 +331,7 @@ OdometryResult LidarInertialOdometry::process_scan(const Scan& scan) {
     consistent_ba_ = filter_.state().ba;
     consistent_bg_ = filter_.state().bg;
   }
-  const bool degenerate = result.status == OdometryStatus::kDegenerate;
+  const bool degenerate = result.status == OdometryStatus::kDegraded;
   downgrade_unverified(scan, result);
   update_published_covariance(scan, result);
 

@@ -77,10 +77,10 @@ void LidarInertialOdometry::downgrade_unverified(const Scan& scan, OdometryResul
   if (unverified) --unverified_scans_left_;
   if (result.status != OdometryStatus::kTracking) return;
   if (scan.suspect) {
-    result.status = OdometryStatus::kDegenerate;
+    result.status = OdometryStatus::kDegraded;
     ++counters_.flagged_scans;
   } else if (unverified) {
-    result.status = OdometryStatus::kDegenerate;
+    result.status = OdometryStatus::kDegraded;
     ++counters_.unverified_scans;
   }
 }

@@ -135,7 +135,8 @@ TEST(E2eStream, OnePosePerImuSampleWithoutJumps) {
 // poses.cov carries the published position covariance of every IMU-rate pose, line by line
 // with poses.tum (same times), with the status that stats.json counts.
 TEST(E2eStream, CovarianceFileFollowsThePosesLineByLine) {
-  const Drive d = make_drive("city", 30, 2);
+  // Its own drive too: two ctest processes replaying one drive into one folder race.
+  const Drive d = make_drive("city", 12, 3);
   const auto poses = read_tum(d.run_dir() / "poses.tum");
   const auto cov = lins::trajectory::read_pose_covariance(d.run_dir() / "poses.cov");
   std::array<std::size_t, 5> per_status{};

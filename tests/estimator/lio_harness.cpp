@@ -73,7 +73,7 @@ void score(const Sequence& seq, RunSummary& summary) {
       case OdometryStatus::kTracking:
         ++summary.tracking;
         break;
-      case OdometryStatus::kDegenerate:
+      case OdometryStatus::kDegraded:
         ++summary.degenerate;
         break;
       case OdometryStatus::kReset:

@@ -103,7 +103,7 @@ std::uint32_t inconsistent_scans(const RunSummary& s) {
       if (r.status == OdometryStatus::kReset) {
         EXPECT_EQ(r.reset_reason, ResetReason::kInconsistent);
       } else {
-        EXPECT_EQ(r.status, OdometryStatus::kDegenerate);
+        EXPECT_EQ(r.status, OdometryStatus::kDegraded);
       }
       ++n;
     }
@@ -164,7 +164,7 @@ TEST(EstimatorLio, OpenGroundIsReportedDegenerate) {
   EXPECT_GT(s.degenerate, 10u);
   std::uint32_t with_three = 0;
   for (const auto& r : s.results) {
-    if (r.status == OdometryStatus::kDegenerate && r.degeneracy.directions >= 3) ++with_three;
+    if (r.status == OdometryStatus::kDegraded && r.degeneracy.directions >= 3) ++with_three;
     EXPECT_TRUE(r.pose.matrix().allFinite());
   }
   EXPECT_GT(with_three, 10u);

@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
     points.clear();
     if (!r.pose_valid) return;
     if (r.status == estimator::OdometryStatus::kTracking) ++tracking;
-    if (r.status == estimator::OdometryStatus::kDegenerate) ++degenerate;
+    if (r.status == estimator::OdometryStatus::kDegraded) ++degenerate;
     if (r.status == estimator::OdometryStatus::kReset) ++resets;
     if (r.status != estimator::OdometryStatus::kInitializing)
       lio_ms.push_back(r.timings.lio_ns() * 1e-6);

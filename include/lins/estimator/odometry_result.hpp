@@ -15,7 +15,9 @@ namespace lins::estimator {
 enum class OdometryStatus : std::uint8_t {
   kInitializing,  ///< waiting for the IMU window; pose_valid only on the scan that initialized
   kTracking,      ///< lidar update applied in all directions
-  kDegenerate,    ///< some (or all) directions fell back to the IMU
+  kDegraded,      ///< not fully trusted: degenerate directions fell back to the IMU, lidar and
+                  ///< IMU disagree, the scan is flagged suspect or unverified after a reset
+                  ///< (published as PoseStatus::kDegraded)
   kReset,         ///< divergence detected: restarted from the last good state
 };
 
