@@ -7,8 +7,8 @@
 #   - an estimator drive: the amd64 lins-sim of LINS_BUILD_DIR (default ./build) simulates a
 #     short city drive, the amd64 and the arm64 linsd replay it (`replay --deterministic`),
 #     lins-eval scores both; both publish the same number of poses with the same final status,
-#     and the arm64 end drift equals the amd64 one within the filter's own 1-sigma position
-#     uncertainty at the end of the amd64 run (poses.cov; the reason: docs/packaging.md).
+#     and the arm64 end drift equals the amd64 one within 2 cm or 10 % of the amd64 drift
+#     (whichever is larger; the reason: docs/packaging.md and below).
 # No qemu or cross compiler is a failure, not a skip (tools/run-tests.sh skips the stage only on
 # LINS_SKIP_ARM64=1). LINS_ARM64_PACKAGE=1 also builds and checks the arm64 .deb packages.
 set -euo pipefail
@@ -66,12 +66,17 @@ echo "-- estimator drive (city, seed 1, 16 s): end drift amd64 $amd64_drift m, a
      "poses $amd64_poses / $arm64_poses, final status $amd64_status / $arm64_status"
 [ "$arm64_poses" = "$amd64_poses" ] || fail "arm64 published $arm64_poses poses, amd64 $amd64_poses"
 [ "$arm64_status" = "$amd64_status" ] || fail "final pose status arm64 $arm64_status, amd64 $amd64_status"
+# The two builds replay the same deterministic drive and differ only in floating-point contraction
+# (FMA) and libm: millimetres over the drive (4.3 mm measured). The published 1-sigma bounds the
+# error against the truth (0.9 m here), far too loose to catch an arm64-only numeric bug, so the
+# bound is 2 cm or 10 % of the amd64 drift, whichever is larger; the 1-sigma is printed beside it.
 awk -v a="$amd64_drift" -v b="$arm64_drift" -v cxx="$cxx" -v cyy="$cyy" -v czz="$czz" 'BEGIN {
-  tol = sqrt((cxx + cyy + czz) / 3)  # RMS 1-sigma of the amd64 end position, m
+  sigma = sqrt((cxx + cyy + czz) / 3)  # RMS 1-sigma of the amd64 end position, m
+  tol = 0.1 * (a < 0 ? -a : a); if (tol < 0.02) tol = 0.02
   d = b - a; if (d < 0) d = -d
-  printf "-- drift difference %.4f m, tolerance (amd64 end 1-sigma) %.4f m\n", d, tol
-  exit !(tol > 0 && d <= tol) }' \
-  || fail "the arm64 end drift differs from the amd64 one by more than the amd64 1-sigma"
+  printf "-- drift difference %.4f m, tolerance %.4f m (amd64 end 1-sigma %.4f m)\n", d, tol, sigma
+  exit !(d <= tol) }' \
+  || fail "the arm64 end drift differs from the amd64 one by more than 2 cm / 10 %"
 
 echo "-- estimator drive: $(( $(date +%s) - drive_start )) s"
 
