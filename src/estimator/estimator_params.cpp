@@ -74,17 +74,6 @@ InitParams init_from_config(const EstimatorInitConfig& c) {
   return p;
 }
 
-CovarianceParams covariance_from_config(const EstimatorCovarianceConfig& c) {
-  CovarianceParams p;
-  p.point_correlation = c.point_correlation;
-  p.residual_scaling = c.residual_scaling;
-  p.nis_scaling = c.nis_scaling;
-  p.position_per_metre = c.position_per_metre;
-  p.attitude_per_metre = c.attitude_per_metre;
-  p.attitude_per_radian = c.attitude_per_radian;
-  return p;
-}
-
 }  // namespace
 
 EstimatorParams params_from_config(const EstimatorConfig& c) {
@@ -92,7 +81,7 @@ EstimatorParams params_from_config(const EstimatorConfig& c) {
   p.features = features_from_config(c.features);
   p.filter = filter_from_config(c.filter);
   p.init = init_from_config(c.init);
-  p.covariance = covariance_from_config(c.covariance);
+  p.covariance = c.covariance;
   p.max_scan_points = c.max_scan_points;
   p.imu_buffer = c.imu_buffer;
   p.max_imu_gap_s = c.max_imu_gap_s;

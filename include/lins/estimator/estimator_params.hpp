@@ -103,26 +103,7 @@ struct InitParams {
 /// The published pose covariance (issue 17): how the filter's optimistic increment covariance
 /// is made to bound the real error. The filter's own covariance (its gain, every estimate) is
 /// not changed; see published_covariance.hpp.
-struct CovarianceParams {
-  /// estimator.covariance.point_correlation: N / N_eff, the lidar points per independent one
-  /// (neighbouring residuals share the surface, the deskew and the extrinsic); the lidar
-  /// information of a scan is divided by it (>= 1). Defaults fitted on the accuracy bench's dev
-  /// set only (docs/accuracy.md).
-  double point_correlation = 4.0;
-  /// estimator.covariance.residual_scaling: divide the lidar information by the reduced
-  /// chi-square of the scan's residuals when it is above 1 (the real noise is larger than
-  /// estimator.filter.lidar_noise_std).
-  bool residual_scaling = true;
-  /// estimator.covariance.nis_scaling: divide it by the mean NIS per degree of freedom of the
-  /// consistency window when above 1 (lidar and IMU disagree more than their covariances say).
-  bool nis_scaling = true;
-  /// Unmodelled errors (extrinsic, time offset, deskew) as random walks of the increment:
-  double position_per_metre = 0.01;   ///< estimator.covariance.position_per_metre, m^2 per m
-  double attitude_per_metre = 3e-6;   ///< estimator.covariance.attitude_per_metre, rad^2 per m
-  double attitude_per_radian = 1e-4;  ///< estimator.covariance.attitude_per_radian, rad^2 per rad
-
-  bool operator==(const CovarianceParams&) const = default;
-};
+using CovarianceParams = EstimatorCovarianceConfig;  // the config struct itself (estimator_config.hpp)
 
 struct EstimatorParams {
   FeatureParams features;
