@@ -60,6 +60,19 @@ LidarPort classify_lidar_port(const LidarConfig& config, std::uint16_t dst_port)
   return LidarPort::kOther;
 }
 
+LidarDatagram decode_lidar_datagram(LidarDriver& driver, const LidarConfig& config,
+                                    const io::SourceRecord& record, PacketPoints& out) noexcept {
+  switch (classify_lidar_port(config, record.dst_port)) {
+    case LidarPort::kAux:
+      return driver.process_aux(record.data) ? LidarDatagram::kAux : LidarDatagram::kBadAux;
+    case LidarPort::kOther:
+      return LidarDatagram::kOtherPort;
+    case LidarPort::kData:
+      break;
+  }
+  return driver.decode(record.data, out) ? LidarDatagram::kData : LidarDatagram::kBadData;
+}
+
 Vlp16DecoderOptions vlp16_decoder_options(const LidarConfig& config) noexcept {
   Vlp16DecoderOptions o;
   o.model = config.model;

@@ -67,19 +67,21 @@ std::optional<Scan> LidarFrontEnd::flag(std::optional<Scan> scan, TimeNs now) {
 
 std::optional<Scan> LidarFrontEnd::process(const io::SourceRecord& r) {
   ++stats_.datagrams;
-  switch (classify_lidar_port(config_, r.dst_port)) {
-    case LidarPort::kAux:
-      ++(driver_->process_aux(r.data) ? stats_.aux_packets : stats_.aux_errors);
+  switch (decode_lidar_datagram(*driver_, config_, r, *points_)) {
+    case LidarDatagram::kAux:
+      ++stats_.aux_packets;
       return std::nullopt;
-    case LidarPort::kOther:
+    case LidarDatagram::kBadAux:
+      ++stats_.aux_errors;
+      return std::nullopt;
+    case LidarDatagram::kOtherPort:
       ++stats_.other_ports;
       return std::nullopt;
-    case LidarPort::kData:
+    case LidarDatagram::kBadData:
+      ++stats_.decode_errors;
+      return std::nullopt;
+    case LidarDatagram::kData:
       break;
-  }
-  if (!driver_->decode(r.data, *points_)) {
-    ++stats_.decode_errors;
-    return std::nullopt;
   }
   ++stats_.decoded;
   last_receive_ = r.receive_time;

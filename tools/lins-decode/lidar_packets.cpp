@@ -7,23 +7,19 @@ LidarPacketDecoder::LidarPacketDecoder(const LidarConfig& config)
 
 LidarPacketDecoder::Kind LidarPacketDecoder::decode(const io::SourceRecord& rec,
                                                     PacketPoints& out) {
-  switch (classify_lidar_port(config_, rec.dst_port)) {
-    case LidarPort::kOther:
+  switch (decode_lidar_datagram(*driver_, config_, rec, out)) {
+    case LidarDatagram::kOtherPort:
       ++counts_.other_ports[rec.dst_port];
       return Kind::kOtherPort;
-    case LidarPort::kAux:
-      if (!driver_->process_aux(rec.data)) {
-        ++counts_.decode_errors;
-        return Kind::kRejected;
-      }
+    case LidarDatagram::kBadAux:
+    case LidarDatagram::kBadData:
+      ++counts_.decode_errors;
+      return Kind::kRejected;
+    case LidarDatagram::kAux:
       ++counts_.aux_packets;
       return Kind::kAux;
-    case LidarPort::kData:
+    case LidarDatagram::kData:
       break;
-  }
-  if (!driver_->decode(rec.data, out)) {
-    ++counts_.decode_errors;
-    return Kind::kRejected;
   }
   if (const auto id = driver_->product_id()) counts_.product_id = id;
   ++counts_.data_packets;

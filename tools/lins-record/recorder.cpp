@@ -51,14 +51,18 @@ struct PcapSink {
 struct LidarCensus {
   explicit LidarCensus(const LidarConfig& c) : config(c), driver(make_lidar_driver(c)) {}
   void add(const io::SourceRecord& rec) {
-    switch (classify_lidar_port(config, rec.dst_port)) {
-      case LidarPort::kData:
-        ++(driver->decode(rec.data, *points) ? data : rejected);
+    switch (decode_lidar_datagram(*driver, config, rec, *points)) {
+      case LidarDatagram::kData:
+        ++data;
         break;
-      case LidarPort::kAux:
-        ++(driver->process_aux(rec.data) ? aux : rejected);
+      case LidarDatagram::kAux:
+        ++aux;
         break;
-      case LidarPort::kOther:
+      case LidarDatagram::kBadData:
+      case LidarDatagram::kBadAux:
+        ++rejected;
+        break;
+      case LidarDatagram::kOtherPort:
         break;
     }
   }

@@ -13,6 +13,7 @@
 #include "lins/common/bytes.hpp"
 #include "lins/common/lidar_types.hpp"
 #include "lins/core/config.hpp"
+#include "lins/io/source.hpp"
 
 namespace lins {
 
@@ -48,6 +49,15 @@ class LidarDriver {
  private:
   LidarModel model_;
 };
+
+/// What one datagram was, by its port and the driver's verdict.
+enum class LidarDatagram : std::uint8_t { kData, kBadData, kAux, kBadAux, kOtherPort };
+
+/// The one dispatch of a datagram: classify_lidar_port(), then decode() into `out` (data port) or
+/// process_aux() (aux port); other ports are left alone.
+[[nodiscard]] LidarDatagram decode_lidar_datagram(LidarDriver& driver, const LidarConfig& config,
+                                                  const io::SourceRecord& record,
+                                                  PacketPoints& out) noexcept;
 
 /// lidar.model / min_range / max_range mapped onto each decoder's own options.
 [[nodiscard]] Vlp16DecoderOptions vlp16_decoder_options(const LidarConfig& config) noexcept;
