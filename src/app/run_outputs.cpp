@@ -240,7 +240,7 @@ void add_frontend_counters(RunStats& s, const LidarFrontEnd& lidar, const ImuFro
   s.set_counter("imu.samples", i.samples);
   s.set_counter("imu.decode_errors", i.decode_errors);
   s.set_counter("imu.untimed", i.untimed);
-  s.set_counter("imu.no_inertial_data", i.no_inertial_data);
+  s.set_counter("imu.no_inertial_data", imu.extractor().without_imu);
   s.set_counter("imu.rejected_nonfinite", i.rejected_nonfinite);
   s.set_counter("imu.rejected_out_of_range", i.rejected_out_of_range);
   s.set_counter("imu.lost_messages", imu.extractor().lost_messages);

@@ -40,11 +40,8 @@ bool ImuFrontEnd::to_sample(const xsens::XbusFrame& f, std::optional<TimeNs> rx,
     return false;
   }
   // Every decoded message passes the extractor, so packet-counter gaps count dropped frames too.
-  const auto sample = extractor_.process(*m, 0);
-  if (!sample) {
-    ++stats_.no_inertial_data;
-    return false;
-  }
+  const auto sample = extractor_.process(*m, 0);  // counts the messages without IMU data
+  if (!sample) return false;
   if (!physical(*m)) return false;  // before the clock: a bad frame must not move it either
   ImuTimeFields tf;
   if (m->has(MtData2Field::kUtcTime) && m->utc_fields_in_range) tf.utc_ns = m->utc_time_ns;

@@ -23,7 +23,6 @@ struct ImuFrontEndStats {
   std::uint64_t mtdata2 = 0;
   std::uint64_t other_frames = 0;
   std::uint64_t decode_errors = 0;
-  std::uint64_t no_inertial_data = 0;  ///< MTData2 without acceleration + rate of turn
   std::uint64_t untimed = 0;
   std::uint64_t rejected_nonfinite = 0;     ///< NaN / inf acceleration or rate: dropped
   std::uint64_t rejected_out_of_range = 0;  ///< beyond imu.max_acceleration / max_angular_rate
@@ -61,7 +60,8 @@ class ImuFrontEnd {
   [[nodiscard]] const ImuFrontEndStats& stats() const noexcept { return stats_; }
   [[nodiscard]] const xsens::XbusFramerStats& framer() const noexcept { return framer_.stats(); }
   [[nodiscard]] const ImuClockStats& clock() const noexcept { return clock_.stats(); }
-  /// Packet-counter gaps and repeats over every MTData2 message.
+  /// Packet-counter gaps and repeats over every MTData2 message; `without_imu`: MTData2 without
+  /// acceleration + rate of turn (imu.no_inertial_data).
   [[nodiscard]] const xsens::ImuExtractorStats& extractor() const noexcept {
     return extractor_.stats();
   }
